@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | dustyFoam: supersonic dusty-gas flow
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dustyFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::dragModel
+
+Description
+    Base class of the drag coefficient models of a spherical particle in a
+    gas, run-time selectable (seed paper eq. 6):
+
+    \f[
+        \vec{f}_D = \frac{1}{2} C_D \pi r_p^2 \rho |\vec{v} - \vec{v}_p|
+                    (\vec{v} - \vec{v}_p)
+    \f]
+
+    with the particle Reynolds and Mach numbers of the slip
+    \f$ Re = 2 \rho |\vec{v} - \vec{v}_p| r_p / \mu \f$ (on the diameter)
+    and \f$ M = |\vec{v} - \vec{v}_p| / c \f$, \f$ c \f$ the gas speed of
+    sound.  For a sphere of density \f$ \rho_p \f$ the equation of motion
+    \f$ m_p \dot{\vec{v}}_p = \vec{f}_D \f$ is a relaxation
+    \f$ \dot{\vec{v}}_p = (\vec{v} - \vec{v}_p)/\tau_p \f$ with
+
+    \f[
+        \frac{1}{\tau_p} = \frac{3 \mu}{4 \rho_p d_p^2} (C_D Re)
+                         = \frac{3 \mu}{16 \rho_p r_p^2} (C_D Re)
+    \f]
+
+    so the models provide \f$ C_D Re \f$ (CdRe), which stays finite as the
+    slip vanishes, beside \f$ C_D \f$ (Cd).  relaxationRate() and force()
+    evaluate both dimensional forms in one place; the cloud should use them.
+
+    Zero slip: C_D Re of a rarefied-flow correlation (Henderson) depends on
+    how Re and M go to zero together, through their ratio
+    \f$ M/Re = \mu/(\rho d_p c) \f$, the Knudsen-like parameter of the
+    particle.  relaxationRate() floors the slip speed at 1e-30 m/s so that
+    the limit keeps this ratio; callers of CdRe() must pass Re and M of the
+    same slip speed (CdRe(0, 0) returns the continuum value 24).
+
+    All dimensional helpers take the particle RADIUS r (as the paper does),
+    not the diameter.
+
+Usage
+    A family member is chosen by the \c type entry of the dictionary given
+    to New(); the other entries are the model's coefficients:
+    \verbatim
+    drag
+    {
+        type    henderson;  // henderson | stokes | schillerNaumann | none
+        gamma   1.4;        // henderson only
+    }
+    \endverbatim
+
+SourceFiles
+    dragModel.C
+    dragModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dragModel_H
+#define dragModel_H
+
+#include "dictionary.H"
+#include "vector.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class dragModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class dragModel
+{
+protected:
+
+    // Protected Data
+
+        //- The model's dictionary (coefficients)
+        const dictionary dict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("dragModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            dragModel,
+            dictionary,
+            (const dictionary& dict),
+            (dict)
+        );
+
+
+    // Constructors
+
+        //- Construct from the model's dictionary
+        explicit dragModel(const dictionary& dict);
+
+
+    // Selectors
+
+        //- Select the model named by the \c type entry of dict
+        static autoPtr<dragModel> New(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~dragModel() = default;
+
+
+    // Member Functions
+
+        //- The model's dictionary
+        const dictionary& dict() const
+        {
+            return dict_;
+        }
+
+        //- Does the coefficient depend on the Mach number?
+        //  (If not, the caller may pass any Mach, e.g. 0.)
+        virtual bool dependsOnMach() const
+        {
+            return false;
+        }
+
+        //- Drag coefficient C_D [-] at slip Reynolds number Re (on the
+        //  diameter) and slip Mach number Mach; needs Re > 0 for the
+        //  continuum models (henderson is finite at Re = 0 for Mach > 0)
+        virtual scalar Cd(const scalar Re, const scalar Mach) const = 0;
+
+        //- C_D Re [-], finite as Re -> 0 (default: Cd(Re, Mach)*Re,
+        //  models override it with a form safe at Re = 0)
+        virtual scalar CdRe(const scalar Re, const scalar Mach) const;
+
+        //- Momentum relaxation rate 1/tau_p [1/s] of a sphere of radius r
+        //  [m] and density rhop [kg/m^3] at slip speed magUr [m/s] in gas of
+        //  density rho [kg/m^3], dynamic viscosity mu [Pa s] and speed of
+        //  sound c [m/s]: dv_p/dt = (v - v_p)/tau_p
+        scalar relaxationRate
+        (
+            const scalar magUr,
+            const scalar r,
+            const scalar rhop,
+            const scalar rho,
+            const scalar mu,
+            const scalar c
+        ) const;
+
+        //- Drag force [N] on a sphere of radius r [m] with slip
+        //  Ur = v - v_p [m/s] (gas minus particle velocity)
+        vector force
+        (
+            const vector& Ur,
+            const scalar r,
+            const scalar rho,
+            const scalar mu,
+            const scalar c
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

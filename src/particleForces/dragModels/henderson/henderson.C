@@ -1,0 +1,168 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | dustyFoam: supersonic dusty-gas flow
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dustyFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "henderson.H"
+#include "particleForcesCoeffs.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace dragModels
+{
+    defineTypeNameAndDebug(henderson, 0);
+    addToRunTimeSelectionTable(dragModel, henderson, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// exp(-a/b) for a, b >= 0, without dividing by zero: 0 once a/b > 700
+inline Foam::scalar expMinusRatio(const Foam::scalar a, const Foam::scalar b)
+{
+    return (a >= 700*b) ? 0 : Foam::exp(-a/b);
+}
+
+// Mach numbers bounding the interpolated range of eq. (7)
+constexpr Foam::scalar MachSub = 1.0;
+constexpr Foam::scalar MachSup = 1.75;
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::scalar Foam::dragModels::henderson::CdSubsonic
+(
+    const scalar Re,
+    const scalar Mach
+) const
+{
+    const scalar S = Mach*sqrtHalfGamma_;
+    const scalar sqrtRe = sqrt(Re);
+
+    // Continuum-to-free-molecular viscous term
+    const scalar viscous =
+        24/(Re + S*(4.33 + wallFactor_*expMinusRatio(0.247*Re, S)));
+
+    // Pressure/wake term, vanishing in free-molecular flow
+    scalar pressure = 0;
+    if (Re > 0)
+    {
+        const scalar a = 0.03*Re + 0.48*sqrtRe;
+        pressure =
+            ((4.5 + 0.38*a)/(1 + a) + 0.1*sqr(Mach) + 0.2*pow(Mach, 8))
+           *expMinusRatio(0.5*Mach, sqrtRe);
+    }
+
+    // Free-molecular term
+    const scalar molecular = 0.6*S*(1 - expMinusRatio(Mach, Re));
+
+    return viscous + pressure + molecular;
+}
+
+
+Foam::scalar Foam::dragModels::henderson::CdSupersonic
+(
+    const scalar Re,
+    const scalar Mach
+) const
+{
+    const scalar S = Mach*sqrtHalfGamma_;
+    const scalar S2 = sqr(S);
+
+    const scalar freeMolecular = 2 + 2/S2 + 1.058/S*sqrtTpByT_ - 1/sqr(S2);
+    const scalar continuum = 0.9 + 0.34/sqr(Mach);
+
+    // 1/(1 + 1.86 sqrt(M/Re)) written so that it is finite at Re = 0
+    const scalar sqrtRe = sqrt(Re);
+    const scalar w = sqrtRe/(sqrtRe + 1.86*sqrt(Mach));
+
+    return w*continuum + (1 - w)*freeMolecular;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::dragModels::henderson::henderson(const dictionary& dict)
+:
+    dragModel(dict),
+    gamma_(particleForces::readCoeff(dict, "gamma", 1.4, 1, true)),
+    TpByT_(particleForces::readCoeff(dict, "TpByT", 1, 0, true)),
+    sqrtHalfGamma_(sqrt(0.5*gamma_)),
+    wallFactor_((3.65 - 1.53*TpByT_)/(1 + 0.353*TpByT_)),
+    sqrtTpByT_(sqrt(TpByT_))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::dragModels::henderson::Cd
+(
+    const scalar Re,
+    const scalar Mach
+) const
+{
+    if (Mach <= MachSub)
+    {
+        return CdSubsonic(Re, Mach);
+    }
+    else if (Mach >= MachSup)
+    {
+        return CdSupersonic(Re, Mach);
+    }
+
+    const scalar Cd1 = CdSubsonic(Re, MachSub);
+    const scalar Cd2 = CdSupersonic(Re, MachSup);
+
+    return Cd1 + (Mach - MachSub)/(MachSup - MachSub)*(Cd2 - Cd1);
+}
+
+
+Foam::scalar Foam::dragModels::henderson::CdRe
+(
+    const scalar Re,
+    const scalar Mach
+) const
+{
+    if (Re <= 0)
+    {
+        // Zero slip with Mach = 0: continuum (Stokes) limit; Re = 0 at
+        // Mach > 0: C_D is finite (free-molecular), C_D Re = 0
+        return (Mach <= 0) ? 24 : 0;
+    }
+
+    return Cd(Re, Mach)*Re;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,151 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | dustyFoam: supersonic dusty-gas flow
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dustyFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::liftModel
+
+Description
+    Base class of the lift (Magnus) force models of a spinning sphere in a
+    gas, run-time selectable (seed paper eq. 6):
+
+    \f[
+        \vec{f}_M = \frac{4}{3} C_\omega \pi r_p^3 \rho
+                    \left[(\vec{\Omega} - \vec{\Omega}_p)
+                    \times (\vec{v} - \vec{v}_p)\right]
+    \f]
+
+    with \f$ \vec{\Omega} = \frac{1}{2} \nabla \times \vec{v} \f$ the gas's
+    local angular velocity.  The models return the force for given gas
+    density and viscosity, particle radius, slip velocity
+    \f$ \vec{v} - \vec{v}_p \f$ and relative rotation
+    \f$ \vec{\Omega} - \vec{\Omega}_p \f$.
+
+Usage
+    \verbatim
+    lift
+    {
+        type    magnus;     // magnus | none
+    }
+    \endverbatim
+
+SourceFiles
+    liftModel.C
+    liftModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef liftModel_H
+#define liftModel_H
+
+#include "dictionary.H"
+#include "vector.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class liftModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class liftModel
+{
+protected:
+
+    // Protected Data
+
+        //- The model's dictionary (coefficients)
+        const dictionary dict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("liftModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            liftModel,
+            dictionary,
+            (const dictionary& dict),
+            (dict)
+        );
+
+
+    // Constructors
+
+        //- Construct from the model's dictionary
+        explicit liftModel(const dictionary& dict);
+
+
+    // Selectors
+
+        //- Select the model named by the \c type entry of dict
+        static autoPtr<liftModel> New(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~liftModel() = default;
+
+
+    // Member Functions
+
+        //- The model's dictionary
+        const dictionary& dict() const
+        {
+            return dict_;
+        }
+
+        //- Lift force [N] on a sphere of radius r [m] in gas of density rho
+        //  [kg/m^3] and dynamic viscosity mu [Pa s], with slip
+        //  Ur = v - v_p [m/s] and relative rotation
+        //  Omegar = Omega - Omega_p [rad/s], Omega = curl(v)/2 of the gas
+        virtual vector force
+        (
+            const scalar rho,
+            const scalar mu,
+            const scalar r,
+            const vector& Ur,
+            const vector& Omegar
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | dustyFoam: supersonic dusty-gas flow
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dustyFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "magnus.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace liftModels
+{
+    defineTypeNameAndDebug(magnus, 0);
+    addToRunTimeSelectionTable(liftModel, magnus, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::liftModels::magnus::magnus(const dictionary& dict)
+:
+    liftModel(dict)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::liftModels::magnus::Comega
+(
+    const scalar gammaOmega,
+    const scalar Re
+)
+{
+    if (2*gammaOmega < 0.45)
+    {
+        // Rubinow & Keller (1961)
+        return 0.75;
+    }
+
+    // Oesterle & Bui Dinh (1998)
+    const scalar Chat =
+        (
+            0.45
+          + (2*gammaOmega - 0.45)
+           *exp(-0.075*pow(gammaOmega, 0.4)*pow(Re, 0.7))
+        )/gammaOmega;
+
+    return 0.375*Chat;
+}
+
+
+Foam::vector Foam::liftModels::magnus::force
+(
+    const scalar rho,
+    const scalar mu,
+    const scalar r,
+    const vector& Ur,
+    const vector& Omegar
+) const
+{
+    const scalar magUr = mag(Ur);
+    const scalar magOmegar = mag(Omegar);
+
+    if (magUr < VSMALL || magOmegar < VSMALL)
+    {
+        return Zero;
+    }
+
+    const scalar Re = 2*rho*magUr*r/mu;
+    const scalar gammaOmega = magOmegar*r/magUr;
+
+    return
+        (
+            4.0/3.0*Comega(gammaOmega, Re)
+           *constant::mathematical::pi*pow3(r)*rho
+        )*(Omegar ^ Ur);
+}
+
+
+// ************************************************************************* //

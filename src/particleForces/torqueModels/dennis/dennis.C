@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | dustyFoam: supersonic dusty-gas flow
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dustyFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dennis.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace torqueModels
+{
+    defineTypeNameAndDebug(dennis, 0);
+    addToRunTimeSelectionTable(torqueModel, dennis, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::torqueModels::dennis::coefficients
+(
+    const scalar ReOmega,
+    scalar& Cl1,
+    scalar& Cl2
+)
+{
+    // Table 1 of the seed paper (Dennis, Singh & Ingham 1980)
+    if (ReOmega < 6)
+    {
+        Cl1 = 0;
+        Cl2 = 16*constant::mathematical::pi;
+    }
+    else if (ReOmega < 20)
+    {
+        Cl1 = 5.32;
+        Cl2 = 37.2;
+    }
+    else if (ReOmega < 50)
+    {
+        Cl1 = 6.44;
+        Cl2 = 32.2;
+    }
+    else
+    {
+        // 50 - 4e4, extrapolated beyond
+        Cl1 = 6.45;
+        Cl2 = 32.1;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::torqueModels::dennis::dennis(const dictionary& dict)
+:
+    torqueModel(dict)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::torqueModels::dennis::Cl(const scalar ReOmega)
+{
+    scalar Cl1, Cl2;
+    coefficients(ReOmega, Cl1, Cl2);
+
+    return Cl1/sqrt(ReOmega) + Cl2/ReOmega;
+}
+
+
+Foam::scalar Foam::torqueModels::dennis::coeff
+(
+    const scalar rho,
+    const scalar mu,
+    const scalar r,
+    const scalar magOmegar
+) const
+{
+    const scalar ReOmega = rho*magOmegar*sqr(r)/mu;
+
+    scalar Cl1, Cl2;
+    coefficients(ReOmega, Cl1, Cl2);
+
+    // k = 1/2 C_l r^5 rho |Omegar|, without dividing by Re_pw
+    return 0.5*pow3(r)*(Cl1*r*sqrt(rho*mu*magOmegar) + Cl2*mu);
+}
+
+
+// ************************************************************************* //
