@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | dustyFoam: supersonic dusty-gas flow
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dustyFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "roughSphereCollision.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(roughSphereCollision, 0);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::roughSphereCollision::check(const dictionary* dictPtr) const
+{
+    const bool apnBad = !(apn_ >= 0 && apn_ <= 1);
+    const bool aptBad = !(apt_ >= -1 && apt_ <= 1);
+
+    if (!apnBad && !aptBad)
+    {
+        return;
+    }
+
+    const word key(apnBad ? "apn" : "apt");
+    const scalar value(apnBad ? apn_ : apt_);
+    const char* range(apnBad ? "[0, 1]" : "[-1, 1]");
+
+    if (dictPtr)
+    {
+        FatalIOErrorInFunction(*dictPtr)
+            << "Entry '" << key << "' = " << value
+            << " is out of range " << range << " in dictionary "
+            << dictPtr->name() << nl << exit(FatalIOError);
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "Coefficient " << key << " = " << value
+            << " is out of range " << range << nl << exit(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::roughSphereCollision::roughSphereCollision
+(
+    const scalar apn,
+    const scalar apt
+)
+:
+    apn_(apn),
+    apt_(apt)
+{
+    check(nullptr);
+}
+
+
+Foam::roughSphereCollision::roughSphereCollision(const dictionary& dict)
+:
+    apn_(dict.getOrDefault<scalar>("apn", 0.5)),
+    apt_(dict.getOrDefault<scalar>("apt", 0.9))
+{
+    check(&dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::roughSphereCollision::sampleContactNormal
+(
+    const vector& g,
+    const scalar u1,
+    const scalar u2
+)
+{
+    // Angle theta between n and -g: sin^2(theta) = (b/d)^2 uniform in [0,1)
+    const scalar cosTheta = sqrt(1 - u1);
+    const scalar sinTheta = sqrt(u1);
+    const scalar phi = constant::mathematical::twoPi*u2;
+
+    const scalar magG = mag(g);
+    const vector e3(magG > VSMALL ? vector(-g/magG) : vector(0, 0, 1));
+
+    // Any unit vector normal to e3
+    const vector a
+    (
+        mag(e3.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0)
+    );
+    vector e1(a - (a & e3)*e3);
+    e1 /= mag(e1);
+    const vector e2(e3 ^ e1);
+
+    return cosTheta*e3 + sinTheta*(cos(phi)*e1 + sin(phi)*e2);
+}
+
+
+void Foam::roughSphereCollision::write(Ostream& os) const
+{
+    os.writeEntry("apn", apn_);
+    os.writeEntry("apt", apt_);
+}
+
+
+// ************************************************************************* //
