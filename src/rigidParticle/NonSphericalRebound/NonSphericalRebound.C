@@ -1,0 +1,630 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "NonSphericalRebound.H"
+
+// * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::NonSphericalRebound::normalRestitutionType>
+Foam::NonSphericalRebound::normalRestitutionNames
+({
+    { normalRestitutionType::lashkov, "lashkov" },
+    { normalRestitutionType::constant, "constant" },
+});
+
+const Foam::Enum<Foam::NonSphericalRebound::frictionType>
+Foam::NonSphericalRebound::frictionNames
+({
+    { frictionType::exponential, "exponential" },
+    { frictionType::constant, "constant" },
+    { frictionType::none, "none" },
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+//- A contact point moving towards the wall slower than this fraction of
+//  its speed counts as not approaching (guards a_n = 0 against looping)
+constexpr scalar approachTolerance = 1e-10;
+
+//- Relative tolerance of the implicit mid-point iteration of free flight
+constexpr scalar flightTolerance = 1e-15;
+
+//- Component-wise product
+inline vector cmul(const vector& a, const vector& b)
+{
+    return vector(a.x()*b.x(), a.y()*b.y(), a.z()*b.z());
+}
+
+//- Rotate v by the unit quaternion q (= q.transform(v))
+inline vector rotate(const quaternion& q, const vector& v)
+{
+    const vector& u = q.v();
+    const vector uv(u ^ v);
+    return v + 2*(q.w()*uv + (u ^ uv));
+}
+
+//- Rotate v by the inverse of the unit quaternion q (= q.invTransform(v))
+inline vector invRotate(const quaternion& q, const vector& v)
+{
+    const vector& u = q.v();
+    const vector uv(u ^ v);
+    return v + 2*(-q.w()*uv + (u ^ uv));
+}
+
+//- Kinetic energy per unit mass, translational + rotational
+inline scalar specificKineticEnergy
+(
+    const vector& V,
+    const vector& Lb,
+    const vector& invJm
+)
+{
+    return 0.5*(magSqr(V) + (Lb & cmul(invJm, Lb)));
+}
+
+//- State of the free flight between contacts
+struct flightState
+{
+    vector nb;          // wall normal in the body frame
+    vector Lb;          // angular momentum per unit mass, body frame
+    quaternion q;       // body-to-world orientation
+    scalar z;           // height of the centre above the wall
+    scalar t;           // time since the first touch
+    vector displacement;
+};
+
+//- Advance torque-free flight by dt: implicit mid-point for Euler's
+//  equations, Cayley rotation of the orientation (exactly conserves the
+//  kinetic energy and the world angular momentum), translation at the
+//  constant world velocity V
+inline void advance
+(
+    flightState& s,
+    const scalar dt,
+    const vector& invJm,
+    const vector& n,
+    const vector& V
+)
+{
+    const vector& L = s.Lb;
+    const scalar tolSqr = sqr(flightTolerance)*magSqr(L);
+
+    vector Lmid(L + (0.5*dt)*(L ^ cmul(invJm, L)));
+    for (label iter = 0; iter < 50; ++iter)
+    {
+        const vector Lnext(L + (0.5*dt)*(Lmid ^ cmul(invJm, Lmid)));
+        const scalar diffSqr = magSqr(Lnext - Lmid);
+        Lmid = Lnext;
+        if (diffSqr <= tolSqr)
+        {
+            break;
+        }
+    }
+
+    // Cayley transform of dt*[Omega_mid]x as a unit quaternion
+    const vector halfRotation((0.5*dt)*cmul(invJm, Lmid));
+    const scalar norm = 1/Foam::sqrt(1 + magSqr(halfRotation));
+    const quaternion c(norm, norm*halfRotation);
+
+    s.Lb = invRotate(c, L);
+    s.q = s.q*c;
+    s.q.normalize();
+    s.nb = invRotate(s.q, n);
+
+    const scalar Vn = n & V;
+    s.z += Vn*dt;
+    s.t += dt;
+    s.displacement += dt*V;
+}
+
+//- Read a scalar entry and check its range; FatalIOError names the entry
+//  and the allowed range
+scalar readChecked
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lower,
+    const scalar upper,
+    const bool lowerInclusive,
+    const char* rangeText
+)
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    const bool lowerOk = lowerInclusive ? (value >= lower) : (value > lower);
+    if (!(lowerOk && value <= upper))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << value
+            << " is out of range; allowed: " << rangeText
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+label readCheckedLabel
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label lower,
+    const char* rangeText
+)
+{
+    const label value = dict.getOrDefault<label>(key, deflt);
+    if (value < lower)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << value
+            << " is out of range; allowed: " << rangeText
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::NonSphericalRebound::NonSphericalRebound()
+:
+    NonSphericalRebound(dictionary::null)
+{}
+
+
+Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
+:
+    normalRestitution_
+    (
+        normalRestitutionNames.getOrDefault
+        (
+            "normalRestitution", dict, normalRestitutionType::lashkov
+        )
+    ),
+    A_(readChecked(dict, "A", 0.1, 0, GREAT, false, "A > 0")),
+    n_(readChecked(dict, "n", 0.61, -10, 10, true, "-10 <= n <= 10")),
+    an_(readChecked(dict, "an", 1, 0, 1, true, "0 <= an <= 1")),
+    friction_
+    (
+        frictionNames.getOrDefault("friction", dict, frictionType::exponential)
+    ),
+    Cf_(readChecked(dict, "Cf", 1, 0, GREAT, true, "Cf >= 0")),
+    tolerance_
+    (
+        readChecked(dict, "tolerance", 1e-12, 0, 1e-3, false,
+            "0 < tolerance <= 1e-3")
+    ),
+    maxIterations_
+    (
+        readCheckedLabel(dict, "maxIterations", 50, 1, "maxIterations >= 1")
+    ),
+    maxContacts_
+    (
+        readCheckedLabel(dict, "maxContacts", 100, 1, "maxContacts >= 1")
+    ),
+    maxFlightSteps_
+    (
+        readCheckedLabel
+        (
+            dict, "maxFlightSteps", 100000, 10, "maxFlightSteps >= 10"
+        )
+    ),
+    maxStepAngle_
+    (
+        readChecked(dict, "maxStepAngle", 0.25, 0, 1, false,
+            "0 < maxStepAngle <= 1 [rad]")
+    ),
+    minStepFraction_
+    (
+        readChecked(dict, "minStepFraction", 0.02, 0, 0.5, false,
+            "0 < minStepFraction <= 0.5")
+    ),
+    contactTolerance_
+    (
+        readChecked(dict, "contactTolerance", 1e-9, 0, 1e-3, false,
+            "0 < contactTolerance <= 1e-3")
+    )
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::NonSphericalRebound::contact
+(
+    const vector& r,
+    const vector& nb,
+    const vector& invJm,
+    vector& Vb,
+    vector& Lb,
+    label& nIterations,
+    bool& converged
+) const
+{
+    const vector Omega(cmul(invJm, Lb));
+    const vector Vc(Vb + (Omega ^ r));
+    const scalar vn = nb & Vc;
+    const scalar magVc = mag(Vc);
+
+    nIterations = 0;
+    converged = true;
+
+    if (!(vn < -approachTolerance*magVc))
+    {
+        return false;
+    }
+
+    const scalar an = normalRestitution(magVc, -vn);
+    const scalar Cf = frictionCoefficient(r, Vb);
+
+    // Velocity change of the contact point per velocity change of the
+    // centre (eq. 3 with eq. 1), per unit mass: K x = x + (J^-1 (r x x)) x r
+    auto K = [&r, &invJm](const vector& x) -> vector
+    {
+        return x + (cmul(invJm, r ^ x) ^ r);
+    };
+
+    const vector Kn(K(nb));
+    const scalar Knn = nb & Kn;
+
+    // Eq. (5), normal: dv_c = -(1 + a_n) v_c^-
+    const scalar dvc = -(1 + an)*vn;
+
+    vector dV(Zero);
+
+    if (Cf <= 0)
+    {
+        dV = (dvc/Knn)*nb;
+        nIterations = 1;
+    }
+    else
+    {
+        // Tangent basis: t1 along the contact point's tangential velocity
+        const vector Vct(Vc - vn*nb);
+        vector t1(Vct);
+        if (magSqr(t1) <= sqr(1e-12*magVc))
+        {
+            // Any direction normal to nb
+            const direction iMin =
+                (mag(nb.x()) < mag(nb.y()))
+              ? (mag(nb.x()) < mag(nb.z()) ? 0 : 2)
+              : (mag(nb.y()) < mag(nb.z()) ? 1 : 2);
+            vector e(Zero);
+            e[iMin] = 1;
+            t1 = e - (e & nb)*nb;
+        }
+        t1 /= mag(t1);
+        const vector t2(nb ^ t1);
+
+        const vector Kt1(K(t1));
+        const vector Kt2(K(t2));
+        const scalar Knt1 = nb & Kt1;
+        const scalar Knt2 = nb & Kt2;
+        const scalar K11 = t1 & Kt1;
+        const scalar K12 = t1 & Kt2;
+        const scalar K22 = t2 & Kt2;
+        const scalar Ktn1 = t1 & Kn;
+        const scalar Ktn2 = t2 & Kn;
+        const scalar g1 = t1 & Vct;
+        const scalar g2 = t2 & Vct;
+
+        // Tangential change (T1, T2) of the centre velocity for a given
+        // normal change s: eq. (5) tangential, linear in T for given s
+        scalar T1 = 0, T2 = 0;
+        auto tangential = [&](const scalar s) -> bool
+        {
+            const scalar lambda = Cf*s/magVc;
+            const scalar M11 = 1 + 0.5*lambda*K11;
+            const scalar M12 = 0.5*lambda*K12;
+            const scalar M22 = 1 + 0.5*lambda*K22;
+            const scalar r1 = -lambda*(g1 + 0.5*Ktn1*s);
+            const scalar r2 = -lambda*(g2 + 0.5*Ktn2*s);
+            const scalar det = M11*M22 - M12*M12;
+            if (mag(det) < 1e-14)
+            {
+                return false;
+            }
+            T1 = (M22*r1 - M12*r2)/det;
+            T2 = (M11*r2 - M12*r1)/det;
+            return true;
+        };
+
+        // Normal change s from eq. (5) normal given the tangential change
+        auto normal = [&]() -> scalar
+        {
+            return (dvc - Knt1*T1 - Knt2*T2)/Knn;
+        };
+
+        // Successive substitution from the frictionless value
+        scalar s = dvc/Knn;
+        converged = false;
+        bool solvable = true;
+        for (label iter = 1; iter <= maxIterations_; ++iter)
+        {
+            nIterations = iter;
+            if (!(solvable = tangential(s)))
+            {
+                break;
+            }
+            const scalar sNew = normal();
+            const scalar change = mag(sNew - s);
+            s = sNew;
+            if (change <= tolerance_*mag(s))
+            {
+                converged = true;
+                break;
+            }
+        }
+
+        // Secant on f(s) = s - G(s) where substitution does not contract
+        if (!converged)
+        {
+            auto residual = [&](const scalar x, bool& ok) -> scalar
+            {
+                ok = tangential(x);
+                return ok ? x - normal() : 0;
+            };
+
+            bool ok0 = true, ok1 = true;
+            scalar s0 = dvc/Knn;
+            scalar s1 = 0.5*s0;
+            scalar f0 = residual(s0, ok0);
+            scalar f1 = residual(s1, ok1);
+            for
+            (
+                label iter = 1;
+                iter <= maxIterations_ && ok0 && ok1 && f1 != f0;
+                ++iter
+            )
+            {
+                ++nIterations;
+                const scalar s2 = s1 - f1*(s1 - s0)/(f1 - f0);
+                s0 = s1;
+                f0 = f1;
+                s1 = s2;
+                f1 = residual(s1, ok1);
+                if (ok1 && mag(s1 - s0) <= tolerance_*mag(s1))
+                {
+                    converged = true;
+                    break;
+                }
+            }
+            s = s1;
+            if (!converged || !tangential(s))
+            {
+                converged = false;
+            }
+            (void)solvable;
+        }
+
+        dV = s*nb + T1*t1 + T2*t2;
+    }
+
+    // Eq. (1): dV_p = S/m, dL = r x S (per unit mass)
+    Vb += dV;
+    Lb += (r ^ dV);
+
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::reboundResult Foam::NonSphericalRebound::rebound
+(
+    const particleShape& shape,
+    const scalar rho,
+    vector& U,
+    vector& omega,
+    quaternion& orientation,
+    const vector& wallNormal
+) const
+{
+    reboundResult result;
+
+    const vector n(wallNormal/mag(wallNormal));
+    const vector& Jm = shape.inertiaPerMass();
+    const vector invJm(1/Jm.x(), 1/Jm.y(), 1/Jm.z());
+    const scalar Jmin = cmptMin(Jm);
+    const scalar Rb = shape.boundingRadius();
+    const scalar mass = shape.mass(rho);
+    const scalar eps = contactTolerance_*Rb;
+
+    flightState s;
+    s.q = orientation.normalized();
+    s.nb = invRotate(s.q, n);
+    s.Lb = cmul(Jm, invRotate(s.q, omega));
+    s.z = shape.supportDistance(-s.nb);
+    s.t = 0;
+    s.displacement = Zero;
+
+    vector V(U);
+
+    result.kineticEnergyBefore =
+        mass*specificKineticEnergy(V, s.Lb, invJm);
+
+    scalar omegaMax = mag(s.Lb)/Jmin;
+
+    for (;;)
+    {
+        const scalar gap = s.z - shape.supportDistance(-s.nb);
+
+        // Touching: a contact if the lowest point approaches the wall
+        if (gap <= eps)
+        {
+            vector Vb(invRotate(s.q, V));
+            const vector Vb0(Vb);
+            label nIter = 0;
+            bool contactConverged = true;
+            if
+            (
+                contact
+                (
+                    shape.contactPoint(s.nb), s.nb, invJm, Vb, s.Lb,
+                    nIter, contactConverged
+                )
+            )
+            {
+                V += rotate(s.q, Vb - Vb0);
+                ++result.nContacts;
+                result.converged = result.converged && contactConverged;
+                result.maxIterations = max(result.maxIterations, nIter);
+                omegaMax = mag(s.Lb)/Jmin;
+
+                if (result.nContacts >= maxContacts_)
+                {
+                    result.separated = false;
+                    break;
+                }
+                continue;
+            }
+        }
+
+        // Separated for good: moving away and clear of the bounding sphere
+        // (or not rotating, so the lowest point only moves away)
+        const scalar Vn = n & V;
+        if (Vn > 0 && (s.z >= Rb || omegaMax*Rb <= SMALL*mag(V)))
+        {
+            result.separated = true;
+            break;
+        }
+        if (Vn <= 0 && omegaMax*Rb <= VSMALL)
+        {
+            // Sliding along the wall without rotating: never separates
+            result.separated = false;
+            break;
+        }
+        if (result.nFlightSteps >= maxFlightSteps_)
+        {
+            result.separated = false;
+            break;
+        }
+        ++result.nFlightSteps;
+
+        // Step: no longer than the lowest point needs to reach the wall
+        // (conservative advancement), within [dtMin, dtMax]
+        const scalar approachBound = max(-Vn, 0) + omegaMax*Rb;
+        const scalar dtMin = minStepFraction_*Rb/approachBound;
+        scalar dt = max(max(gap, 0)/approachBound, dtMin);
+        if (omegaMax > 0)
+        {
+            dt = min(dt, maxStepAngle_/omegaMax);
+        }
+
+        const flightState s0(s);
+        advance(s, dt, invJm, n, V);
+
+        const scalar gapNew = s.z - shape.supportDistance(-s.nb);
+        if (gapNew < -eps)
+        {
+            // Locate the touch (gap in [-eps, 0]) by regula falsi
+            // (Illinois) on the step length
+            const scalar target = -0.5*eps;
+            scalar lo = 0, hi = dt;
+            scalar fLo = gap - target, fHi = gapNew - target;
+            if (fLo > 0)
+            {
+                label side = 0;
+                for (label iter = 0; iter < 100; ++iter)
+                {
+                    const scalar tau = (lo*fHi - hi*fLo)/(fHi - fLo);
+                    s = s0;
+                    advance(s, tau, invJm, n, V);
+                    const scalar f =
+                        s.z - shape.supportDistance(-s.nb) - target;
+                    if (mag(f) <= 0.5*eps || (hi - lo) <= SMALL*dt)
+                    {
+                        break;
+                    }
+                    if (f > 0)
+                    {
+                        lo = tau;
+                        fLo = f;
+                        if (side == 1) fHi *= 0.5;
+                        side = 1;
+                    }
+                    else
+                    {
+                        hi = tau;
+                        fHi = f;
+                        if (side == -1) fLo *= 0.5;
+                        side = -1;
+                    }
+                }
+            }
+            // Else: started slightly inside, keep the end of the step; the
+            // contact there pushes the body out
+        }
+    }
+
+    U = V;
+    omega = rotate(s.q, cmul(invJm, s.Lb));
+    orientation = s.q;
+
+    result.kineticEnergyAfter = mass*specificKineticEnergy(V, s.Lb, invJm);
+    result.duration = s.t;
+    result.displacement = s.displacement;
+
+    return result;
+}
+
+
+void Foam::NonSphericalRebound::writeEntries(Ostream& os) const
+{
+    os.writeEntry
+    (
+        "normalRestitution", normalRestitutionNames[normalRestitution_]
+    );
+    if (normalRestitution_ == normalRestitutionType::lashkov)
+    {
+        os.writeEntry("A", A_);
+        os.writeEntry("n", n_);
+    }
+    else
+    {
+        os.writeEntry("an", an_);
+    }
+    os.writeEntry("friction", frictionNames[friction_]);
+    if (friction_ == frictionType::constant)
+    {
+        os.writeEntry("Cf", Cf_);
+    }
+    os.writeEntry("tolerance", tolerance_);
+    os.writeEntry("maxIterations", maxIterations_);
+    os.writeEntry("maxContacts", maxContacts_);
+    os.writeEntry("maxFlightSteps", maxFlightSteps_);
+    os.writeEntry("maxStepAngle", maxStepAngle_);
+    os.writeEntry("minStepFraction", minStepFraction_);
+    os.writeEntry("contactTolerance", contactTolerance_);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,318 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::NonSphericalRebound
+
+Description
+    Rebound of one rigid particle of any Foam::particleShape from a flat
+    wall with the three-dimensional hard-particle model of Tsirkunov,
+    Romanyuk & Panfilov ("Modeling and simulation of dusty gas flow in
+    aerodynamics", ICAS), section 2, eqs. (1)-(5), with the readings of
+    dustyFoam's DESIGN.md section 3.  Free of the mesh: the cloud's
+    wall-interaction model nonSphericalRebound, the reboundStatistics
+    utility and the unit tests call this same code.
+
+    One contact (impulse S at the contact point r_c, the body's lowest
+    point, centre of an edge/face where one touches):
+      (1)  m dV_p = S,    J dOmega_p = r_c x S
+      (2)  V_c = V_p + Omega_p x r_c
+      (3)  dV_c = dV_p + dOmega_p x r_c,  i.e.  dV_c = K dV_p with
+           K = I - m [r_c]x J^-1 [r_c]x
+      (5)  du_p = -C_f dv_p (u_c^- + 0.5 du_c)/|V_c^-|   (and w likewise)
+           dv_c = -(1 + a_n) v_c^-
+    with v the component along the wall normal n (from the wall into the
+    gas, so v_c^- < 0 towards the wall), u, w tangential.  Eqs. (3)-(5)
+    are nonlinear through 0.5 du_c: they are solved by successive
+    substitution on the normal velocity change dv_p (for a given dv_p the
+    tangential equations are linear in du_p, dw_p and solved exactly),
+    starting from the frictionless value, until the relative change is
+    below 'tolerance'; if that does not converge within 'maxIterations'
+    a secant iteration on the same equation takes over, and a contact
+    that still fails is reported (reboundResult::converged), never hidden.
+
+    Coefficient laws (dictionary entries, defaults as in DESIGN.md):
+      - normalRestitution lashkov:
+            a_n = 1 - [1 - exp(-A |V_c^-|^n)] |v_c^-|/|V_c^-|
+        A = 0.1, n = 0.61, speeds in m/s (DESIGN.md reading: tends to 1 at
+        low speed and to 1 - sin(alpha) at high speed, 0.19 at 100 m/s
+        normal impact).  The OCR'd text's literal exponent is n = -0.61.
+        normalRestitution constant: a_n = 'an'.
+      - friction exponential (paper):
+            C_f = exp[(r_c & V_p^-)/(|r_c| |V_p^-|)]
+        friction constant: C_f = 'Cf';  friction none: no tangential
+        impulse (dv_p along n only).
+
+    Several contacts per rebound (DESIGN.md section 3): after each impulse
+    the body moves and turns freely (no gravity, no gas forces during the
+    rebound) until another point of it reaches the wall while approaching
+    it; then the contact model is applied again.  The rebound ends when the
+    body separates for good: its centre moves away from the wall and is
+    higher than the body's bounding radius.  Free flight is integrated
+    with the implicit mid-point rule for the body-frame angular momentum
+    L_b (Euler's equations dL_b/dt = L_b x J^-1 L_b) and the Cayley
+    rotation of the orientation, which together conserve the world
+    angular momentum and the kinetic energy exactly (to the tolerance of
+    the mid-point iteration, ~1e-15), and the body's height above the wall
+    is followed with steps no longer than the time the lowest point needs
+    to reach the wall (conservative advancement, bounded below by
+    minStepFraction and above by maxStepAngle); a penetration deeper than
+    contactTolerance times the bounding radius is located by regula falsi
+    on the step length.  The number of contacts is reported.
+
+    Frames and orientation: U, omega and wallNormal are in the world
+    frame; the quaternion q maps body to world coordinates
+    (x_world = q.R() & x_body = q.transform(x_body), OpenFOAM's
+    convention), the body frame being the shape's principal axes
+    (Foam::particleShape).  On entry the body is taken to touch the wall
+    with its lowest point (the caller places it); rebound() updates U,
+    omega and q in place to their values when the body has left the wall.
+    The whole rebound is independent of the density and of the size at a
+    given speed except through a_n; rho only scales the energies.
+
+Usage
+    \verbatim
+    nonSphericalReboundCoeffs
+    {
+        normalRestitution   lashkov;    // lashkov | constant
+        A                   0.1;        // lashkov: A > 0
+        n                   0.61;       // lashkov: exponent (-0.61 literal)
+        an                  0.5;        // constant: 0 <= an <= 1
+        friction            exponential;    // exponential | constant | none
+        Cf                  0.5;        // constant: Cf >= 0
+        tolerance           1e-12;      // relative, (0, 1e-3]
+        maxIterations       50;         // per contact, >= 1
+        maxContacts         100;        // per rebound, >= 1
+        maxFlightSteps      100000;     // per rebound, >= 10
+        maxStepAngle        0.25;       // rad per free-flight step, (0, 1]
+        minStepFraction     0.02;       // of the bounding radius, (0, 0.5]
+        contactTolerance    1e-9;       // of the bounding radius, (0, 1e-3]
+    }
+    \endverbatim
+    All entries are optional (defaults shown; 'an' defaults to 1, 'Cf' to
+    1).  A bad value raises a FatalIOError naming the entry and its
+    allowed range.
+
+SourceFiles
+    NonSphericalRebound.C
+    closedFormSphereRebound.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef NonSphericalRebound_H
+#define NonSphericalRebound_H
+
+#include "particleShape.H"
+#include "quaternion.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Struct reboundResult Declaration
+\*---------------------------------------------------------------------------*/
+
+//- What one rebound did
+struct reboundResult
+{
+    //- Number of contacts (impulses) during the rebound
+    label nContacts = 0;
+
+    //- Every contact's iteration converged
+    bool converged = true;
+
+    //- The body left the wall for good (false: stopped by maxContacts or
+    //  maxFlightSteps; the velocities are those at the stop)
+    bool separated = false;
+
+    //- Largest number of iterations of one contact
+    label maxIterations = 0;
+
+    //- Kinetic energy, translational + rotational [J], before and after
+    scalar kineticEnergyBefore = 0;
+    scalar kineticEnergyAfter = 0;
+
+    //- Time from the first touch to the final separation [s]
+    scalar duration = 0;
+
+    //- Displacement of the centre of mass over that time (world) [m]
+    vector displacement = Zero;
+
+    //- Number of free-flight steps taken
+    label nFlightSteps = 0;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                     Class NonSphericalRebound Declaration
+\*---------------------------------------------------------------------------*/
+
+class NonSphericalRebound
+{
+public:
+
+    // Public Data Types
+
+        enum class normalRestitutionType { lashkov, constant };
+        enum class frictionType { exponential, constant, none };
+
+        static const Enum<normalRestitutionType> normalRestitutionNames;
+        static const Enum<frictionType> frictionNames;
+
+
+private:
+
+    // Private Data
+
+        normalRestitutionType normalRestitution_;
+        scalar A_;
+        scalar n_;
+        scalar an_;
+
+        frictionType friction_;
+        scalar Cf_;
+
+        scalar tolerance_;
+        label maxIterations_;
+        label maxContacts_;
+        label maxFlightSteps_;
+        scalar maxStepAngle_;
+        scalar minStepFraction_;
+        scalar contactTolerance_;
+
+
+    // Private Member Functions
+
+        //- Apply one contact in the body frame if the lowest point r
+        //  approaches the wall.  Vb: centre velocity, Lb: angular momentum
+        //  per unit mass, invJm: inverse inertia per unit mass, nb: wall
+        //  normal.  Returns false (and changes nothing) if not approaching.
+        bool contact
+        (
+            const vector& r,
+            const vector& nb,
+            const vector& invJm,
+            vector& Vb,
+            vector& Lb,
+            label& nIterations,
+            bool& converged
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct with the defaults of the Usage section
+        NonSphericalRebound();
+
+        //- Construct from a dictionary of coefficients (see Usage)
+        explicit NonSphericalRebound(const dictionary& dict);
+
+
+    // Member Functions
+
+        // Coefficient laws
+
+            //- a_n for the contact point's speed |V_c^-| and the magnitude
+            //  of its normal component |v_c^-| (m/s)
+            inline scalar normalRestitution
+            (
+                const scalar magVc,
+                const scalar magvc
+            ) const;
+
+            //- C_f for the contact point r_c and centre velocity V_p^-
+            inline scalar frictionCoefficient
+            (
+                const vector& rc,
+                const vector& Vp
+            ) const;
+
+
+        // Rebound
+
+            //- Rebound of a body touching the wall of unit normal
+            //  wallNormal (world, pointing into the gas): updates the
+            //  centre velocity U, angular velocity omega (world) and the
+            //  body-to-world orientation q in place over all contacts
+            reboundResult rebound
+            (
+                const particleShape& shape,
+                const scalar rho,
+                vector& U,
+                vector& omega,
+                quaternion& orientation,
+                const vector& wallNormal
+            ) const;
+
+            //- Closed-form rebound of a sphere of the given radius,
+            //  eqs. (1)-(5) solved by hand (always one contact:
+            //  K = diag(1, 7/2, 7/2) in the wall frame):
+            //      dv_p = -(1 + a_n) v_c^-,  lambda = C_f dv_p/|V_c^-|,
+            //      du_p,t = -lambda V_c,t^-/(1 + 7/4 lambda),
+            //      dOmega = -(5/(2 radius)) n x du_p,t
+            //  Returns false (nothing changed) when the sphere does not
+            //  approach the wall
+            bool reboundSphere
+            (
+                const scalar radius,
+                vector& U,
+                vector& omega,
+                const vector& wallNormal
+            ) const;
+
+
+        // Access
+
+            frictionType friction() const { return friction_; }
+            normalRestitutionType normalRestitutionLaw() const
+            {
+                return normalRestitution_;
+            }
+            scalar tolerance() const { return tolerance_; }
+            label maxContacts() const { return maxContacts_; }
+
+
+        // Write
+
+            //- Write the coefficients as dictionary entries
+            void writeEntries(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "NonSphericalReboundI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

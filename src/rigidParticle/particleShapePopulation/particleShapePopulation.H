@@ -1,0 +1,216 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::particleShapePopulation
+
+Description
+    A population of particle shapes to draw from (DESIGN.md section 3,
+    paper section 2 "validation mixture"): one shape or a mixture of the
+    shapes of Foam::particleShape in given fractions, with the half-axis a
+    fixed and the axis ratios b/a and c/b either fixed or independent
+    normal variables truncated to a range.  The paper's validation mixture
+    is the four shapes in equal parts with b/a, c/b ~ N(0.8, 0.04^2)
+    truncated to [0.5, 1]; its cylinder case (Fig. 9) uses one shape with
+    fixed b/a = c/a = 0.8, i.e. bByA 0.8, cByB 1.
+
+    The truncated normal is sampled by rejection (mean inside the range is
+    required, so at least half the draws are accepted).  Spheres draw no
+    ratios.  Every draw comes from the Foam::Random given by the caller.
+
+Usage
+    \verbatim
+    population
+    {
+        a                   5e-6;       // half-axis a [m] (L_xi = 2a)
+        cut                 0.5;        // cutPrism cut depth (0, 1]
+        fractions                       // relative, normalised to sum 1
+        {
+            sphere      1;
+            ellipsoid   1;
+            prism       1;
+            cutPrism    1;
+        }
+        ratioDistribution   truncatedNormal;    // truncatedNormal | fixed
+
+        // truncatedNormal (b/a and c/b independent), defaults:
+        ratioMean               0.8;
+        ratioStandardDeviation  0.04;
+        ratioMin                0.5;    // > 0
+        ratioMax                1;      // <= 1
+
+        // fixed (defaults 0.8 and 1, Fig. 9):
+        bByA                0.8;        // (0, 1]
+        cByB                1;          // (0, 1]
+    }
+    \endverbatim
+
+    Bad entries raise a FatalIOError naming the entry and its allowed range.
+
+SourceFiles
+    particleShapePopulation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleShapePopulation_H
+#define particleShapePopulation_H
+
+#include "particleShape.H"
+#include "FixedList.H"
+#include "Random.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                   Class particleShapePopulation Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleShapePopulation
+{
+public:
+
+    // Public Data Types
+
+        //- How the axis ratios b/a and c/b are given
+        enum class ratioDistributionType
+        {
+            fixed,
+            truncatedNormal
+        };
+
+        static const Enum<ratioDistributionType> ratioDistributionNames;
+
+
+private:
+
+    // Private Data
+
+        //- Half-axis a [m]
+        scalar a_;
+
+        //- cutPrism cut depth
+        scalar cut_;
+
+        //- Normalised fractions per shape type (indexed by typeIndex)
+        FixedList<scalar, particleShape::nShapeTypes> fractions_;
+
+        ratioDistributionType ratioDistribution_;
+
+        //- Fixed ratios
+        scalar bByA_;
+        scalar cByB_;
+
+        //- Truncated normal
+        scalar ratioMean_;
+        scalar ratioStandardDeviation_;
+        scalar ratioMin_;
+        scalar ratioMax_;
+
+
+    // Private Member Functions
+
+        //- One draw of the truncated normal
+        scalar sampleRatio(Random& rnd) const;
+
+        //- Normalise the fractions, FatalIOError when none is positive
+        void normaliseFractions(const dictionary* dictPtr);
+
+
+public:
+
+    // Constructors
+
+        //- Construct from a dictionary (see Usage)
+        explicit particleShapePopulation(const dictionary& dict);
+
+        //- Construct a single shape with fixed ratios
+        particleShapePopulation
+        (
+            const particleShape::shapeType type,
+            const scalar a,
+            const scalar bByA,
+            const scalar cByB,
+            const scalar cut = particleShape::defaultCut
+        );
+
+
+    // Member Functions
+
+        //- Normalised fraction of a shape type
+        scalar fraction(const particleShape::shapeType type) const
+        {
+            return fractions_[static_cast<label>(type)];
+        }
+
+        //- Shape types with a positive fraction, in typeIndex order
+        List<particleShape::shapeType> shapeTypes() const;
+
+        //- The same population restricted to one shape type (fraction 1)
+        particleShapePopulation only(const particleShape::shapeType type) const;
+
+        scalar a() const { return a_; }
+        scalar cut() const { return cut_; }
+        ratioDistributionType ratioDistribution() const
+        {
+            return ratioDistribution_;
+        }
+
+        //- Draw a shape type by the fractions
+        particleShape::shapeType sampleType(Random& rnd) const;
+
+        //- Draw the half-axes (a, b, c) of a shape of the given type with
+        //  half-axis a
+        vector sampleHalfAxes
+        (
+            const particleShape::shapeType type,
+            const scalar a,
+            Random& rnd
+        ) const;
+
+        //- Draw a shape: type by the fractions, then the ratios
+        particleShape sample(Random& rnd) const;
+
+        //- Draw a shape of the given type (ratios by the distribution)
+        particleShape sample
+        (
+            const particleShape::shapeType type,
+            Random& rnd
+        ) const;
+
+        //- Write the dictionary entries of the Usage section
+        void writeEntries(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
