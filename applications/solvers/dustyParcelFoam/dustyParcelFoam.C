@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+Application
+    dustyParcelFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Transient solver of a cloud of solid particles on a frozen (steady) gas
+    field, one-way coupled (Tsirkunov, Romanyuk & Panfilov, ICAS): spin,
+    Henderson drag, Magnus lift, gas torque, multi-contact rebound of
+    non-spherical particles, particle-particle collisions; wall statistics
+    by polar angle and particle-phase fields.
+
+    The gas fields (U, T, p, optionally rho) are read once from the time
+    directory frozenGas.gasTime of the case (default: the start time); at a
+    restart from a later time only the parcels and the cloud's state are
+    read from there. The run ends at endTime, or, with stopWhenFinished,
+    once the injection is done and no parcel is left.
+
+Usage
+    \b dustyParcelFoam [OPTIONS]
+
+    Options:
+      - \par -cloud \<name\>
+        Cloud name (default: cloud): reads constant/<name>Properties
+
+    controlDict entries besides the usual ones:
+    \verbatim
+    stopWhenFinished    true;   // end when the cloud has gone
+    infoInterval        10;     // steps between progress lines
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "dustyCloud.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Solid particles (spin, drag, lift, torque, non-spherical rebound,"
+        " collisions) on a frozen gas field"
+    );
+    argList::addOption("cloud", "name", "Cloud name (default: cloud)");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const word cloudName(args.getOrDefault<word>("cloud", "cloud"));
+
+    const bool stopWhenFinished
+    (
+        runTime.controlDict().getOrDefault<bool>("stopWhenFinished", true)
+    );
+    const label infoInterval
+    (
+        max(runTime.controlDict().getOrDefault<label>("infoInterval", 1), 1)
+    );
+
+    Info<< "Constructing cloud " << cloudName << nl << endl;
+    dustyCloud cloud(cloudName, mesh);
+
+    const clockTime runClock;
+    label step = 0;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+        const clockTime stepClock;
+
+        cloud.evolve();
+
+        const bool finished = stopWhenFinished && cloud.finished();
+        if (finished)
+        {
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
+
+        if (++step % infoInterval == 0 || finished || runTime.writeTime())
+        {
+            Info<< "Time = " << runTime.timeName() << "  ";
+            cloud.info(stepClock.elapsedTime());
+        }
+
+        if (finished)
+        {
+            Info<< "\nThe cloud has gone: stopping at t = "
+                << runTime.timeName() << endl;
+            break;
+        }
+    }
+
+    Info<< "\nExecutionTime = " << runTime.elapsedCpuTime() << " s"
+        << "  ClockTime = " << runClock.elapsedTime() << " s"
+        << nl << "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

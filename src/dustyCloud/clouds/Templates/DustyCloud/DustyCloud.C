@@ -1,0 +1,377 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+\*---------------------------------------------------------------------------*/
+
+#include "DustyCloud.H"
+#include "InjectionModel.H"
+#include "WallInteractionModel.H"
+#include "CollisionModel.H"
+#include "meshTools.H"
+#include "emptyPolyPatch.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::calcCellLengths()
+{
+    const Vector<label>& solD = mesh_.solutionD();
+    const boundBox& bb = mesh_.bounds();
+
+    // Depth of the unsolved directions (2D: the one-cell thickness)
+    scalar depth = 1;
+    label nD = 0;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solD[d] == 1)
+        {
+            ++nD;
+        }
+        else
+        {
+            depth *= bb.span()[d];
+        }
+    }
+
+    cellLength_.setSize(mesh_.nCells());
+    forAll(cellLength_, celli)
+    {
+        cellLength_[celli] = pow(mesh_.V()[celli]/depth, 1.0/nD);
+    }
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::readState()
+{
+    const dictionary& c = state_.subOrEmptyDict("counters");
+    nInjected_ = c.getOrDefault<label>("injected", 0);
+    nDeposited_ = c.getOrDefault<label>("deposited", 0);
+    nLost_ = c.getOrDefault<label>("lost", 0);
+    nWallHits_ = c.getOrDefault<label>("wallHits", 0);
+    nEscaped_ = labelList(mesh_.boundaryMesh().size(), Zero);
+    if (c.found("escaped"))
+    {
+        const labelList e(c.get<labelList>("escaped"));
+        if (e.size() == nEscaped_.size())
+        {
+            nEscaped_ = e;
+        }
+    }
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::writeState() const
+{
+    IOdictionary& s = const_cast<IOdictionary&>(state_);
+
+    dictionary c;
+    c.add("injected", nInjected_);
+    c.add("deposited", nDeposited_);
+    c.add("lost", nLost_);
+    c.add("wallHits", nWallHits_);
+    c.add("escaped", nEscaped_);
+    s.set("counters", c);
+
+    dictionary ws;
+    wallStatistics_.writeState(ws);
+    s.set("wallStatistics", ws);
+
+    s.instance() = mesh_.time().timeName();
+    s.regIOobject::write();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class ParcelType>
+Foam::DustyCloud<ParcelType>::DustyCloud
+(
+    const word& cloudName,
+    const fvMesh& mesh
+)
+:
+    Cloud<ParcelType>(mesh, cloudName, false),
+    cloudName_(cloudName),
+    mesh_(mesh),
+    properties_
+    (
+        IOobject
+        (
+            cloudName + "Properties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    state_
+    (
+        IOobject
+        (
+            cloudName + "State",
+            mesh.time().timeName(),
+            "uniform"/cloud::prefix/cloudName,
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    gas_(mesh, properties_.subOrEmptyDict("frozenGas")),
+    maxCo_(properties_.getOrDefault<scalar>("maxCo", 0.3)),
+    maxSubSteps_(properties_.getOrDefault<label>("maxSubSteps", 10000)),
+    cellLength_(),
+    drag_(nullptr),
+    lift_(liftModel::New(properties_.subDict("lift"))),
+    torque_(torqueModel::New(properties_.subDict("torque"))),
+    cutDepth_(0),
+    wallStatistics_(mesh, properties_.subDict("wallStatistics")),
+    phaseFields_(mesh, cloudName, properties_.subOrEmptyDict("phaseFields")),
+    injection_(nullptr),
+    wallInteraction_(nullptr),
+    collision_(nullptr),
+    nInjected_(0),
+    nDeposited_(0),
+    nLost_(0),
+    nWallHits_(0),
+    nEscaped_(mesh.boundaryMesh().size(), Zero),
+    nLostWarnings_(0)
+{
+    if (maxCo_ <= 0 || maxCo_ > 10)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "maxCo " << maxCo_ << " out of range (0, 10]"
+            << exit(FatalIOError);
+    }
+    if (maxSubSteps_ < 1)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "maxSubSteps " << maxSubSteps_ << " must be >= 1"
+            << exit(FatalIOError);
+    }
+
+    // The drag's gamma is the gas's unless given
+    {
+        dictionary dragDict(properties_.subDict("drag"));
+        if (!dragDict.found("gamma"))
+        {
+            dragDict.add("gamma", gas_.gamma());
+        }
+        drag_.reset(dragModel::New(dragDict).ptr());
+    }
+
+    calcCellLengths();
+    readState();
+    wallStatistics_.readState(state_.subOrEmptyDict("wallStatistics"));
+
+    injection_.reset
+    (
+        InjectionModel<DustyCloud<ParcelType>>::New(properties_, *this).ptr()
+    );
+    wallInteraction_.reset
+    (
+        WallInteractionModel<DustyCloud<ParcelType>>::New
+        (
+            properties_, *this
+        ).ptr()
+    );
+    collision_.reset
+    (
+        CollisionModel<DustyCloud<ParcelType>>::New(properties_, *this).ptr()
+    );
+
+    // Parcels of the start time (restart)
+    ParcelType::readFields(*this);
+
+    Info<< "Cloud " << cloudName_ << ": " << nParcelsTotal()
+        << " parcels read, drag " << drag_->type()
+        << ", lift " << lift_->type() << ", torque " << torque_->type()
+        << ", wall " << wallInteraction_->type()
+        << ", collisions " << collision_->type() << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+template<class ParcelType>
+Foam::DustyCloud<ParcelType>::~DustyCloud()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class ParcelType>
+bool Foam::DustyCloud<ParcelType>::wallImpact
+(
+    parcelType& p,
+    const label patchi,
+    const vector& nw
+)
+{
+    const vector Uin(p.U());
+    const scalar m = mass(p);
+    const scalar Ein = kineticEnergy(p);
+    ++nWallHits_;
+
+    if ((Uin & nw) <= 0)
+    {
+        // Grazing a wall face while moving away (a corner): nothing to do
+        return true;
+    }
+
+    p.nContacts() = 0;
+    const bool keep = wallInteraction_->correct(p, nw);
+    ++p.nImpacts();
+
+    const scalar Eout = keep ? kineticEnergy(p) : 0;
+
+    wallStatistics_.record
+    (
+        patchi, p.position(), Uin, nw, Ein, Eout, m, p.nContacts(),
+        p.nParticle()
+    );
+
+    if (!keep)
+    {
+        ++nDeposited_;
+        return false;
+    }
+
+    if ((p.U() & nw) >= 0)
+    {
+        // No velocity away from the wall left: the particle stays there
+        ++nDeposited_;
+        return false;
+    }
+
+    return true;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::recordEscape
+(
+    const parcelType&,
+    const label patchi
+)
+{
+    ++nEscaped_[patchi];
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::recordLost
+(
+    const parcelType& p,
+    const char* why
+)
+{
+    ++nLost_;
+    if (nLostWarnings_++ < 20)
+    {
+        WarningInFunction
+            << "parcel " << p.origProc() << ":" << p.origId()
+            << " at " << p.position() << " in cell " << p.cell()
+            << " lost: " << why << endl;
+    }
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::recordLostInjection(const point& position)
+{
+    ++nLost_;
+    if (nLostWarnings_++ < 20)
+    {
+        WarningInFunction
+            << "new parcel at " << position
+            << " is not inside the mesh: counted as lost" << endl;
+    }
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::addParcel(parcelType* p)
+{
+    this->addParticle(p);
+    ++nInjected_;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::evolve()
+{
+    typename parcelType::trackingData td(*this);
+
+    injection_->inject();
+
+    Cloud<ParcelType>::move(*this, td, mesh_.time().deltaTValue());
+
+    collision_->collide();
+
+    phaseFields_.sample(*this, mesh_.time().value());
+}
+
+
+template<class ParcelType>
+Foam::label Foam::DustyCloud<ParcelType>::nParcelsTotal() const
+{
+    return returnReduce(this->size(), sumOp<label>());
+}
+
+
+template<class ParcelType>
+Foam::label Foam::DustyCloud<ParcelType>::nInjectedTotal() const
+{
+    return returnReduce(nInjected_, sumOp<label>());
+}
+
+
+template<class ParcelType>
+bool Foam::DustyCloud<ParcelType>::finished() const
+{
+    return
+        returnReduce(injection_->finished(), andOp<bool>())
+     && nParcelsTotal() == 0;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::info(const scalar stepWallTime) const
+{
+    labelList escaped(nEscaped_);
+    Pstream::listCombineGather(escaped, plusEqOp<label>());
+    Pstream::listCombineScatter(escaped);
+
+    Info<< "Cloud " << cloudName_
+        << ": injected " << nInjectedTotal()
+        << ", in flight " << nParcelsTotal()
+        << ", escaped " << sum(escaped)
+        << ", deposited " << returnReduce(nDeposited_, sumOp<label>())
+        << ", lost " << returnReduce(nLost_, sumOp<label>())
+        << ", impacts " << wallStatistics_.nImpactsTotal()
+        << ", wall time/step " << stepWallTime << " s" << endl;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::writeFields() const
+{
+    ParcelType::writeFields(*this);
+    writeState();
+    wallStatistics_.write(mesh_.time());
+    phaseFields_.write(*this);
+}
+
+
+// ************************************************************************* //

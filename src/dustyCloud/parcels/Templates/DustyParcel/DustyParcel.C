@@ -1,0 +1,240 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+\*---------------------------------------------------------------------------*/
+
+#include "DustyParcel.H"
+#include "meshTools.H"
+#include "wallPolyPatch.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class ParcelType>
+template<class TrackCloudType>
+bool Foam::DustyParcel<ParcelType>::move
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    typename TrackCloudType::parcelType& p =
+        static_cast<typename TrackCloudType::parcelType&>(*this);
+
+    td.switchProcessor = false;
+    td.keepParticle = true;
+
+    const polyMesh& mesh = cloud.pMesh();
+    const scalar maxCo = cloud.maxCo();
+    const label maxSubSteps = cloud.maxSubSteps();
+
+    label nSubSteps = 0;
+
+    while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
+    {
+        if (++nSubSteps > maxSubSteps)
+        {
+            // Never dropped silently: counted and reported by the cloud
+            cloud.recordLost(p, "no progress after maxSubSteps sub-steps");
+            td.keepParticle = false;
+            break;
+        }
+
+        const label celli = p.cell();
+        const scalar dtRemaining = (1 - p.stepFraction())*trackTime;
+
+        // Courant limit on the parcel's own cell crossing
+        vector Utrack(U_);
+        meshTools::constrainDirection(mesh, mesh.solutionD(), Utrack);
+        const scalar magU = mag(Utrack);
+        const scalar lCell = cloud.cellLength(celli);
+        scalar h = dtRemaining;
+        if (magU*h > maxCo*lCell)
+        {
+            h = maxCo*lCell/magU;
+        }
+
+        const auto gas =
+            cloud.gas().stateAt
+            (
+                p.position(), p.coordinates(), p.currentTetIndices(), celli
+            );
+
+        // Exponential midpoint: rates at the state predicted at h/2
+        scalar k, kOmega;
+        vector aM;
+        cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
+
+        const vector dU0 = k*(gas.U - U_) + aM;
+        const vector dW0 = kOmega*(gas.Omega - omega_);
+        const vector Uh = U_ + dU0*(0.5*h)*phi1(0.5*h*k);
+        const vector omegah = omega_ + dW0*(0.5*h)*phi1(0.5*h*kOmega);
+
+        cloud.rates(p, gas, Uh, omegah, k, aM, kOmega);
+
+        const vector dU = k*(gas.U - U_) + aM;
+        const vector dW = kOmega*(gas.Omega - omega_);
+
+        // Exact displacement over h, constrained for a reduced-D mesh
+        vector s = U_*h + dU*(h*h)*phi2(h*k);
+        meshTools::constrainDirection(mesh, mesh.solutionD(), s);
+        s -= p.deviationFromMeshCentre();
+
+        const scalar sf0 = p.stepFraction();
+        const scalar remaining = p.trackToFace(s, h/trackTime);
+
+        // Time actually used: invert the displacement along the track
+        scalar t = h;
+        if (remaining > 0)
+        {
+            const scalar magS = mag(s);
+            if (magS > VSMALL)
+            {
+                const vector sHat = s/magS;
+                const scalar target = (1 - remaining)*magS;
+                t = (1 - remaining)*h;
+                for (int iter = 0; iter < 2; ++iter)
+                {
+                    const scalar g =
+                        sHat & (U_*t + dU*(t*t)*phi2(t*k));
+                    const scalar dg =
+                        sHat & (U_ + dU*t*phi1(t*k));
+                    if (mag(dg) < VSMALL) break;
+                    t = min(max(t - (g - target)/dg, 0), h);
+                }
+            }
+            else
+            {
+                t = (1 - remaining)*h;
+            }
+            p.stepFraction() = sf0 + t/trackTime;
+        }
+
+        // Rotation vector: integral of omega over t
+        const vector theta =
+            omega_*t + dW*(t*t)*phi2(t*kOmega);
+        const scalar magTheta = mag(theta);
+        if (magTheta > VSMALL)
+        {
+            orientation_ = quaternion(theta/magTheta, magTheta)*orientation_;
+            orientation_.normalize();
+        }
+
+        U_ += dU*t*phi1(t*k);
+        omega_ += dW*t*phi1(t*kOmega);
+
+        p.hitFace(s, cloud, td);
+    }
+
+    return td.keepParticle;
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+bool Foam::DustyParcel<ParcelType>::hitPatch
+(
+    TrackCloudType& cloud,
+    trackingData& td
+)
+{
+    const polyPatch& pp = this->mesh().boundaryMesh()[this->patch()];
+
+    // Plain patches (inlet, outlet, far field) take the parcel out
+    if (pp.type() == polyPatch::typeName)
+    {
+        cloud.recordEscape
+        (
+            static_cast<typename TrackCloudType::parcelType&>(*this),
+            this->patch()
+        );
+        td.keepParticle = false;
+        return true;
+    }
+
+    return false;
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::DustyParcel<ParcelType>::hitProcessorPatch
+(
+    TrackCloudType&,
+    trackingData& td
+)
+{
+    td.switchProcessor = true;
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::DustyParcel<ParcelType>::hitWallPatch
+(
+    TrackCloudType& cloud,
+    trackingData& td
+)
+{
+    vector nw, Uwall;
+    this->patchData(nw, Uwall);
+    nw.normalise();
+
+    // nw points out of the fluid, into the wall
+    td.keepParticle =
+        cloud.wallImpact
+        (
+            static_cast<typename TrackCloudType::parcelType&>(*this),
+            this->patch(),
+            nw
+        );
+}
+
+
+template<class ParcelType>
+void Foam::DustyParcel<ParcelType>::transformProperties(const tensor& T)
+{
+    ParcelType::transformProperties(T);
+    U_ = transform(T, U_);
+
+    if (det(T) > 0)
+    {
+        omega_ = transform(T, omega_);
+        orientation_ = quaternion(T)*orientation_;
+    }
+    else
+    {
+        // A reflection (symmetry plane): omega is an axial vector, and the
+        // mirrored body equals the body turned, its shapes being symmetric
+        // about their principal planes: R' = T R diag(1, 1, -1)
+        omega_ = -transform(T, omega_);
+        const tensor R = orientation_.R();
+        orientation_ = quaternion(T & R & tensor(1, 0, 0, 0, 1, 0, 0, 0, -1));
+    }
+    orientation_.normalize();
+}
+
+
+template<class ParcelType>
+void Foam::DustyParcel<ParcelType>::transformProperties
+(
+    const vector& separation
+)
+{
+    ParcelType::transformProperties(separation);
+}
+
+
+// * * * * * * * * * * * * * * * *  IOStream operators * * * * * * * * * * * //
+
+#include "DustyParcelIO.C"
+
+// ************************************************************************* //

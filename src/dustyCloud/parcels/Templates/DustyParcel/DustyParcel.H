@@ -1,0 +1,290 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+Class
+    Foam::DustyParcel
+
+Description
+    A parcel of solid particles in a frozen gas field: full 3D translational
+    velocity U and angular velocity omega, orientation (quaternion, body to
+    world), shape (type and half-axes a >= b >= c), material density and
+    statistical weight nParticle (real particles per parcel).
+
+    Motion (Tsirkunov, Romanyuk & Panfilov, eqs. 6-9):
+    \f[
+        \frac{dU}{dt} = k(U) (v - U) + a_M, \qquad
+        \frac{d\omega}{dt} = k_\omega(\omega) (\Omega - \omega)
+    \f]
+    with the drag rate k = 3 mu (C_D Re)/(16 rho_p r^2), the Magnus
+    acceleration a_M = f_M/m and the rotational rate k_omega = l_p/(I |Omega -
+    omega|) of the volume-equivalent sphere (DESIGN.md sect. 3). Each
+    sub-step is integrated exactly for rates frozen at the predicted mid-step
+    state (exponential midpoint rule): second order in the step and stable,
+    bounded and exact in the limit for steps far beyond the response time.
+
+    Only the tracking displacement is constrained to the plane of a 2D mesh;
+    the out-of-plane velocity and all of the spin are kept. A sub-step
+    crosses at most maxCo of the parcel's cell (Courant number on the
+    parcel's own cell crossing). A partial track (face hit) is converted to
+    the time actually used by inverting the exact displacement.
+
+SourceFiles
+    DustyParcelI.H
+    DustyParcel.C
+    DustyParcelIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef DustyParcel_H
+#define DustyParcel_H
+
+#include "particle.H"
+#include "IOstream.H"
+#include "quaternion.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class ParcelType>
+class DustyParcel;
+
+template<class ParcelType>
+Ostream& operator<<(Ostream&, const DustyParcel<ParcelType>&);
+
+/*---------------------------------------------------------------------------*\
+                         Class DustyParcel Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class ParcelType>
+class DustyParcel
+:
+    public ParcelType
+{
+public:
+
+    //- Size in bytes of the fields
+    static const std::size_t sizeofFields;
+
+    typedef typename ParcelType::trackingData trackingData;
+
+
+protected:
+
+    // Protected Data
+
+        //- Velocity [m/s] (3D also on a 2D mesh)
+        vector U_;
+
+        //- Angular velocity [rad/s], world frame
+        vector omega_;
+
+        //- Orientation: rotation from the body frame to the world frame
+        quaternion orientation_;
+
+        //- Half-axes a >= b >= c along the body axes [m]
+        vector halfAxes_;
+
+        //- Material density [kg/m^3]
+        scalar rho_;
+
+        //- Volume-equivalent radius [m] (gas forces, collisions)
+        scalar rEq_;
+
+        //- Real particles represented by this parcel
+        scalar nParticle_;
+
+        //- Shape type (index in particleShape::shapeTypeNames)
+        label shape_;
+
+        //- Wall contacts of the last rebound
+        label nContacts_;
+
+        //- Wall impacts of this parcel so far
+        label nImpacts_;
+
+
+    // Protected Member Functions
+
+        //- Exact solution of u' = k (w - u) + a over t, as an increment
+        //  factor: u(t) = u0 + (k (w - u0) + a) t phi1(k t)
+        static inline scalar phi1(const scalar x);
+
+        //- Displacement factor: s(t) = u0 t + (k (w - u0) + a) t^2 phi2(k t)
+        static inline scalar phi2(const scalar x);
+
+
+public:
+
+    // Static Data Members
+
+        //- Runtime type information
+        TypeName("DustyParcel");
+
+        //- String representation of properties
+        AddToPropertyList
+        (
+            ParcelType,
+            " (Ux Uy Uz) (omegax omegay omegaz) (qw qx qy qz)"
+          + " (a b c) rho rEq nParticle shape nContacts nImpacts"
+        );
+
+
+    friend class Cloud<ParcelType>;
+
+
+    // Constructors
+
+        //- Construct from a position and a cell, the particle's search
+        inline DustyParcel
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli,
+            const vector& U,
+            const vector& omega,
+            const quaternion& orientation,
+            const vector& halfAxes,
+            const scalar rho,
+            const scalar rEq,
+            const scalar nParticle,
+            const label shape
+        );
+
+        //- Construct from Istream
+        DustyParcel
+        (
+            const polyMesh& mesh,
+            Istream& is,
+            bool readFields = true,
+            bool newFormat = true
+        );
+
+        //- Construct and return a clone
+        virtual autoPtr<particle> clone() const
+        {
+            return autoPtr<particle>(new DustyParcel<ParcelType>(*this));
+        }
+
+        //- Factory class to read-construct particles used for
+        //  parallel transfer
+        class iNew
+        {
+            const polyMesh& mesh_;
+
+        public:
+
+            iNew(const polyMesh& mesh)
+            :
+                mesh_(mesh)
+            {}
+
+            autoPtr<DustyParcel<ParcelType>> operator()(Istream& is) const
+            {
+                return autoPtr<DustyParcel<ParcelType>>
+                (
+                    new DustyParcel<ParcelType>(mesh_, is, true)
+                );
+            }
+        };
+
+
+    // Member Functions
+
+        // Access
+
+            const vector& U() const { return U_; }
+            vector& U() { return U_; }
+            const vector& omega() const { return omega_; }
+            vector& omega() { return omega_; }
+            const quaternion& orientation() const { return orientation_; }
+            quaternion& orientation() { return orientation_; }
+            const vector& halfAxes() const { return halfAxes_; }
+            scalar rho() const { return rho_; }
+            scalar rEq() const { return rEq_; }
+            scalar nParticle() const { return nParticle_; }
+            scalar& nParticle() { return nParticle_; }
+            label shape() const { return shape_; }
+            label nContacts() const { return nContacts_; }
+            label& nContacts() { return nContacts_; }
+            label nImpacts() const { return nImpacts_; }
+            label& nImpacts() { return nImpacts_; }
+
+
+        // Tracking
+
+            //- Move the parcel over trackTime
+            template<class TrackCloudType>
+            bool move
+            (
+                TrackCloudType& cloud,
+                trackingData& td,
+                const scalar trackTime
+            );
+
+
+        // Patch interactions
+
+            //- Outflow (plain) patches remove the parcel and count it
+            template<class TrackCloudType>
+            bool hitPatch(TrackCloudType&, trackingData&);
+
+            template<class TrackCloudType>
+            void hitProcessorPatch(TrackCloudType&, trackingData&);
+
+            //- Wall: the cloud's wall-interaction model and statistics
+            template<class TrackCloudType>
+            void hitWallPatch(TrackCloudType&, trackingData&);
+
+            //- Transform the physical properties (rotating patches)
+            virtual void transformProperties(const tensor& T);
+
+            virtual void transformProperties(const vector& separation);
+
+
+        // I-O
+
+            static void readFields(Cloud<DustyParcel<ParcelType>>& c);
+
+            static void writeFields(const Cloud<DustyParcel<ParcelType>>& c);
+
+
+    // Ostream Operator
+
+        friend Ostream& operator<< <ParcelType>
+        (
+            Ostream&,
+            const DustyParcel<ParcelType>&
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "DustyParcelI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "DustyParcel.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,55 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+Description
+    The one place that lists the submodels of the dustyCloud: every
+    injection, wall-interaction and collision model is instantiated and
+    registered here.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dustyCloud.H"
+
+#include "NoInjection.H"
+#include "CloudBlockInjection.H"
+
+#include "NoWallInteraction.H"
+#include "StickWall.H"
+#include "SpecularWall.H"
+#include "RestitutionWall.H"
+#include "SphereRebound.H"
+#include "NonSphericalReboundWall.H"
+
+#include "NoCollision.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    typedef dustyCloud CloudType;
+
+    makeInjectionModel(CloudType);
+    makeInjectionModelType(NoInjection, CloudType);
+    makeInjectionModelType(CloudBlockInjection, CloudType);
+
+    makeWallInteractionModel(CloudType);
+    makeWallInteractionModelType(NoWallInteraction, CloudType);
+    makeWallInteractionModelType(StickWall, CloudType);
+    makeWallInteractionModelType(SpecularWall, CloudType);
+    makeWallInteractionModelType(RestitutionWall, CloudType);
+    makeWallInteractionModelType(SphereRebound, CloudType);
+    makeWallInteractionModelType(NonSphericalReboundWall, CloudType);
+
+    makeCollisionModel(CloudType);
+    makeCollisionModelType(NoCollision, CloudType);
+}
+
+
+// ************************************************************************* //

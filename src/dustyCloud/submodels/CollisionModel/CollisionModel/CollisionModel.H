@@ -1,0 +1,149 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+Class
+    Foam::CollisionModel
+
+Description
+    Base of the particle-particle collision models (sect. 5): called once
+    per time step after the parcels moved.
+
+    Models: none.
+
+    Selected by the entry collisionModel of the cloud's properties; a model's
+    coefficients are in the sub-dictionary <model>Coeffs.
+
+SourceFiles
+    CollisionModel.C
+    CollisionModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef CollisionModel_H
+#define CollisionModel_H
+
+#include "IOdictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class CollisionModel Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class CollisionModel
+{
+protected:
+
+    // Protected Data
+
+        //- The cloud's properties
+        const dictionary& dict_;
+
+        //- The cloud
+        CloudType& owner_;
+
+        //- The model's coefficients (<model>Coeffs, empty if absent)
+        const dictionary coeffDict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("CollisionModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        CollisionModel,
+        dictionary,
+        (
+            const dictionary& dict,
+            CloudType& owner
+        ),
+        (dict, owner)
+    );
+
+
+    // Constructors
+
+        //- Construct from the cloud's properties, the cloud and the type
+        CollisionModel
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            const word& type
+        );
+
+
+    //- Selector
+    static autoPtr<CollisionModel<CloudType>> New
+    (
+        const dictionary& dict,
+        CloudType& owner
+    );
+
+
+    //- Destructor
+    virtual ~CollisionModel() = default;
+
+
+    // Member Functions
+
+        const CloudType& owner() const { return owner_; }
+        CloudType& owner() { return owner_; }
+        const dictionary& dict() const { return dict_; }
+        const dictionary& coeffDict() const { return coeffDict_; }
+
+        //- Collide the parcels of the current time step
+        virtual void collide() = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#define makeCollisionModel(CloudType)                                                   \
+                                                                               \
+    defineNamedTemplateTypeNameAndDebug(CollisionModel<CloudType>, 0);                  \
+                                                                               \
+    defineTemplateRunTimeSelectionTable(CollisionModel<CloudType>, dictionary);
+
+
+#define makeCollisionModelType(SS, CloudType)                                           \
+                                                                               \
+    defineNamedTemplateTypeNameAndDebug(SS<CloudType>, 0);                     \
+                                                                               \
+    CollisionModel<CloudType>::                                                         \
+        adddictionaryConstructorToTable<SS<CloudType>>                         \
+            add##SS##CloudType##ConstructorToTable_;
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "CollisionModel.C"
+    #include "CollisionModelNew.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

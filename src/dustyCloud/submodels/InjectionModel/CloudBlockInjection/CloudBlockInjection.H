@@ -1,0 +1,152 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+Class
+    Foam::CloudBlockInjection
+
+Description
+    The particle cloud of Fig. 8 of Tsirkunov, Romanyuk & Panfilov: a block
+    of length L (along x, the free stream) and width B (along y), spanning
+    the mesh in z, filled at time SOI with nParcels parcels at uniformly
+    random positions, particle volume fraction alpha_p (real particles per
+    parcel nParticle = alpha_p V_block / sum of the parcels' particle
+    volumes, the same for every parcel), sizes from a sizeDistribution,
+    shapes from a particleShapePopulation (librigidParticle) with a
+    uniformly random orientation on SO(3), and the velocity of the local gas
+    (or a given one).
+
+    Every candidate parcel i draws its properties from its own random
+    stream (seed, i), so the cloud is the same whatever the number of ranks
+    and is never re-drawn at a restart (the injection state is kept in the
+    cloud's state dictionary). Candidates are located by a walk from the
+    previous candidate's cell (positions sorted in strips), the octree only
+    as a fall-back: a few microseconds per parcel. A candidate found on no
+    rank is counted as lost and reported.
+
+Usage
+    \verbatim
+    injectionModel  cloudBlock;
+    cloudBlockCoeffs
+    {
+        SOI             0;              // time of injection [s]
+        origin          (-0.12 -0.01 0);// corner of smallest x, y [m]
+        length          0.1;            // L [m]
+        width           0.02;           // B [m]
+        volumeFraction  1e-4;           // alpha_p in (0, 1)
+        nParcels        10000;
+        density         2650;           // rho_p [kg/m^3]
+        velocity        gas;            // gas | (Ux Uy Uz) [m/s]
+        omega           (0 0 0);        // [rad/s]
+        seed            1;
+        sizeDistribution { type fixed; d 10e-6; }
+        shapes                          // particleShapePopulation
+        {
+            fractions { sphere 1; }
+            ratioDistribution fixed; bByA 0.8; cByB 1;
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    CloudBlockInjection.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef CloudBlockInjection_H
+#define CloudBlockInjection_H
+
+#include "InjectionModel.H"
+#include "sizeDistribution.H"
+#include "particleShapePopulation.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                     Class CloudBlockInjection Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class CloudBlockInjection
+:
+    public InjectionModel<CloudType>
+{
+    // Private Data
+
+        scalar SOI_;
+        vector origin_;
+        scalar length_;
+        scalar width_;
+        scalar volumeFraction_;
+        label nParcels_;
+        scalar density_;
+        bool gasVelocity_;
+        vector U0_;
+        vector omega0_;
+        label seed_;
+        autoPtr<sizeDistribution> size_;
+        particleShapePopulation shapes_;
+
+        //- Injected already (from the cloud's state at a restart)
+        bool injected_;
+
+        //- Time taken to locate the parcels [s], parcels located
+        scalar locateTime_;
+
+
+    // Private Member Functions
+
+        //- Read a scalar entry in (lo, hi); FatalIOError naming it
+        scalar readInRange
+        (
+            const word& key,
+            const scalar lo,
+            const scalar hi,
+            const bool closedHi = false
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cloudBlock");
+
+    //- Construct from the cloud's properties and the cloud
+    CloudBlockInjection(const dictionary& dict, CloudType& cloud);
+
+    //- Destructor
+    virtual ~CloudBlockInjection() = default;
+
+    //- Inject the whole block at SOI
+    virtual void inject();
+
+    virtual bool finished() const { return injected_; }
+
+    //- Seconds spent locating parcels in the mesh
+    scalar locateTime() const { return locateTime_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "CloudBlockInjection.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,25 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+\*---------------------------------------------------------------------------*/
+
+#include "fixedSize.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace sizeDistributions
+{
+    defineTypeNameAndDebug(fixedSize, 0);
+    addToRunTimeSelectionTable(sizeDistribution, fixedSize, dictionary);
+}
+}
+
+// ************************************************************************* //

@@ -1,0 +1,159 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+Class
+    Foam::WallInteractionModel
+
+Description
+    Base of the wall-interaction models: what a parcel does when it
+    reaches a wall face (Tsirkunov, Romanyuk & Panfilov, sect. 2-3). The cloud
+    measures the kinetic energy (translation and rotation) before and after
+    and records the impact in its wall statistics; a model sets the parcel's
+    velocity, angular velocity and orientation, its number of wall contacts,
+    and returns false to remove the parcel (deposit).
+
+    Models: none (parcels leave at walls, not counted as impacts' rebound),
+    stick, specular, restitution, sphereRebound, nonSphericalRebound.
+
+    Selected by the entry wallInteractionModel of the cloud's properties; a model's
+    coefficients are in the sub-dictionary <model>Coeffs.
+
+SourceFiles
+    WallInteractionModel.C
+    WallInteractionModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef WallInteractionModel_H
+#define WallInteractionModel_H
+
+#include "IOdictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class WallInteractionModel Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class WallInteractionModel
+{
+protected:
+
+    // Protected Data
+
+        //- The cloud's properties
+        const dictionary& dict_;
+
+        //- The cloud
+        CloudType& owner_;
+
+        //- The model's coefficients (<model>Coeffs, empty if absent)
+        const dictionary coeffDict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("WallInteractionModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        WallInteractionModel,
+        dictionary,
+        (
+            const dictionary& dict,
+            CloudType& owner
+        ),
+        (dict, owner)
+    );
+
+
+    // Constructors
+
+        //- Construct from the cloud's properties, the cloud and the type
+        WallInteractionModel
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            const word& type
+        );
+
+
+    //- Selector
+    static autoPtr<WallInteractionModel<CloudType>> New
+    (
+        const dictionary& dict,
+        CloudType& owner
+    );
+
+
+    //- Destructor
+    virtual ~WallInteractionModel() = default;
+
+
+    // Member Functions
+
+        const CloudType& owner() const { return owner_; }
+        CloudType& owner() { return owner_; }
+        const dictionary& dict() const { return dict_; }
+        const dictionary& coeffDict() const { return coeffDict_; }
+
+        //- Apply to a parcel at the wall, nw the wall's outward normal
+        //  (pointing out of the fluid). Return false to remove the parcel.
+        virtual bool correct
+        (
+            typename CloudType::parcelType& p,
+            const vector& nw
+        ) = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#define makeWallInteractionModel(CloudType)                                                   \
+                                                                               \
+    defineNamedTemplateTypeNameAndDebug(WallInteractionModel<CloudType>, 0);                  \
+                                                                               \
+    defineTemplateRunTimeSelectionTable(WallInteractionModel<CloudType>, dictionary);
+
+
+#define makeWallInteractionModelType(SS, CloudType)                                           \
+                                                                               \
+    defineNamedTemplateTypeNameAndDebug(SS<CloudType>, 0);                     \
+                                                                               \
+    WallInteractionModel<CloudType>::                                                         \
+        adddictionaryConstructorToTable<SS<CloudType>>                         \
+            add##SS##CloudType##ConstructorToTable_;
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "WallInteractionModel.C"
+    #include "WallInteractionModelNew.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

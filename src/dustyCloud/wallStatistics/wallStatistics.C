@@ -1,0 +1,324 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+\*---------------------------------------------------------------------------*/
+
+#include "wallStatistics.H"
+#include "wallPolyPatch.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "mathematicalConstants.H"
+#include "unitConversion.H"
+#include "PstreamReduceOps.H"
+
+using namespace Foam::constant::mathematical;
+
+// * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+const char* Foam::wallStatistics::sumNames[NSUMS] =
+{
+    "parcels", "w", "w2", "wm", "wdE", "wdE2", "walpha", "wspeed",
+    "wcontacts", "wdEJ"
+};
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::wallStatistics::theta(const point& x) const
+{
+    vector r(x - centre_);
+    r -= (r & axis_)*axis_;
+    const scalar magR = mag(r);
+    if (magR < VSMALL)
+    {
+        return 0;
+    }
+    const scalar c = max(-1.0, min(1.0, (r & stagnationDirection_)/magR));
+    return radToDeg(acos(c));
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::wallStatistics::wallStatistics
+(
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+:
+    mesh_(mesh),
+    patches_(),
+    patchSlot_(mesh.boundaryMesh().size(), -1),
+    centre_(dict.get<vector>("centre")),
+    stagnationDirection_(dict.get<vector>("stagnationDirection")),
+    axis_(dict.getOrDefault<vector>("axis", vector(0, 0, 1))),
+    binWidth_(dict.getOrDefault<scalar>("binWidth", 5)),
+    nBins_(0),
+    referenceSpeed_(dict.get<scalar>("referenceSpeed")),
+    nSpeedBins_(dict.getOrDefault<label>("speedBins", 60))
+{
+    if (binWidth_ <= 0 || binWidth_ > 180)
+    {
+        FatalIOErrorInFunction(dict)
+            << "binWidth " << binWidth_ << " out of range (0, 180] deg"
+            << exit(FatalIOError);
+    }
+    if (referenceSpeed_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "referenceSpeed " << referenceSpeed_ << " must be > 0"
+            << exit(FatalIOError);
+    }
+    if (mag(stagnationDirection_) < SMALL || mag(axis_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "stagnationDirection and axis must be non-zero vectors"
+            << exit(FatalIOError);
+    }
+    if (nSpeedBins_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "speedBins " << nSpeedBins_ << " must be >= 1"
+            << exit(FatalIOError);
+    }
+    axis_.normalise();
+    stagnationDirection_ -= (stagnationDirection_ & axis_)*axis_;
+    stagnationDirection_.normalise();
+
+    const polyBoundaryMesh& bm = mesh.boundaryMesh();
+    if (dict.found("patches"))
+    {
+        const wordRes names(dict.get<wordRes>("patches"));
+        const labelList ids(bm.patchSet(names).sortedToc());
+        for (const wordRe& n : names)
+        {
+            if (bm.findPatchID(n) < 0 && !n.isPattern())
+            {
+                FatalIOErrorInFunction(dict)
+                    << "patch " << n << " of entry patches not in the mesh;"
+                    << " patches are " << bm.names() << exit(FatalIOError);
+            }
+        }
+        patches_ = ids;
+    }
+    else
+    {
+        DynamicList<label> walls;
+        forAll(bm, patchi)
+        {
+            if (isA<wallPolyPatch>(bm[patchi]))
+            {
+                walls.append(patchi);
+            }
+        }
+        patches_.transfer(walls);
+    }
+
+    forAll(patches_, slot)
+    {
+        patchSlot_[patches_[slot]] = slot;
+    }
+
+    nBins_ = label(ceil(180/binWidth_ - SMALL));
+    sums_.setSize(patches_.size(), scalarList(nBins_*NSUMS, Zero));
+    angleHist_.setSize(patches_.size(), scalarList(90, Zero));
+    speedHist_.setSize(patches_.size(), scalarList(nSpeedBins_, Zero));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::wallStatistics::record
+(
+    const label patchi,
+    const point& x,
+    const vector& Uin,
+    const vector& nw,
+    const scalar Ein,
+    const scalar Eout,
+    const scalar m,
+    const label contacts,
+    const scalar w
+)
+{
+    const label slot = patchSlot_[patchi];
+    if (slot < 0)
+    {
+        return;
+    }
+
+    const label bin = min(label(theta(x)/binWidth_), nBins_ - 1);
+    const scalar speed = mag(Uin);
+    const scalar Ep = 0.5*m*sqr(referenceSpeed_);
+    const scalar dE = (Ein - Eout)/Ep;
+    // Impact angle between the incident velocity and the wall (90 = normal)
+    const scalar alpha =
+        speed > VSMALL ? radToDeg(asin(min(1.0, (Uin & nw)/speed))) : 0;
+
+    scalar* s = &sums_[slot][bin*NSUMS];
+    s[PARCELS] += 1;
+    s[W] += w;
+    s[W2] += w*w;
+    s[WM] += w*m;
+    s[WDE] += w*dE;
+    s[WDE2] += w*dE*dE;
+    s[WALPHA] += w*alpha;
+    s[WSPEED] += w*speed;
+    s[WCONTACTS] += w*contacts;
+    s[WDEJ] += w*(Ein - Eout);
+
+    angleHist_[slot][min(label(alpha), 89)] += w;
+    speedHist_[slot]
+    [
+        min(label(speed/(1.2*referenceSpeed_)*nSpeedBins_), nSpeedBins_ - 1)
+    ] += w;
+}
+
+
+Foam::label Foam::wallStatistics::nImpactsTotal() const
+{
+    scalar n = 0;
+    forAll(sums_, slot)
+    {
+        for (label bin = 0; bin < nBins_; ++bin)
+        {
+            n += sums_[slot][bin*NSUMS + PARCELS];
+        }
+    }
+    return label(returnReduce(n, sumOp<scalar>()));
+}
+
+
+void Foam::wallStatistics::writeState(dictionary& dict) const
+{
+    forAll(patches_, slot)
+    {
+        dictionary d;
+        d.add("sums", sums_[slot]);
+        d.add("impactAngle", angleHist_[slot]);
+        d.add("impactSpeed", speedHist_[slot]);
+        dict.add(mesh_.boundaryMesh()[patches_[slot]].name(), d);
+    }
+}
+
+
+void Foam::wallStatistics::readState(const dictionary& dict)
+{
+    forAll(patches_, slot)
+    {
+        const word& name = mesh_.boundaryMesh()[patches_[slot]].name();
+        if (!dict.found(name))
+        {
+            continue;
+        }
+        const dictionary& d = dict.subDict(name);
+        const scalarList s(d.get<scalarList>("sums"));
+        if (s.size() != sums_[slot].size())
+        {
+            FatalIOErrorInFunction(dict)
+                << "wall statistics of patch " << name << " were written with"
+                << " another binWidth; restart with the same wallStatistics"
+                << exit(FatalIOError);
+        }
+        sums_[slot] = s;
+        angleHist_[slot] = d.get<scalarList>("impactAngle");
+        speedHist_[slot] = d.get<scalarList>("impactSpeed");
+    }
+}
+
+
+void Foam::wallStatistics::write(const Time& runTime) const
+{
+    forAll(patches_, slot)
+    {
+        scalarList s(sums_[slot]);
+        scalarList a(angleHist_[slot]);
+        scalarList v(speedHist_[slot]);
+        Pstream::listCombineGather(s, plusEqOp<scalar>());
+        Pstream::listCombineGather(a, plusEqOp<scalar>());
+        Pstream::listCombineGather(v, plusEqOp<scalar>());
+
+        // Contour length of a bin per unit depth: the body's radius from the
+        // patch's face centres
+        const polyPatch& pp = mesh_.boundaryMesh()[patches_[slot]];
+        scalar rSum = 0;
+        forAll(pp.faceCentres(), i)
+        {
+            vector r(pp.faceCentres()[i] - centre_);
+            r -= (r & axis_)*axis_;
+            rSum += mag(r);
+        }
+        scalar nFaces = pp.size();
+        reduce(rSum, sumOp<scalar>());
+        reduce(nFaces, sumOp<scalar>());
+        const scalar radius = nFaces > 0 ? rSum/nFaces : 0;
+
+        if (!Pstream::master())
+        {
+            continue;
+        }
+
+        const word& name = mesh_.boundaryMesh()[patches_[slot]].name();
+        const fileName dir
+        (
+            runTime.globalPath()/"postProcessing"/"wallStatistics"
+           /runTime.timeName()
+        );
+        mkDir(dir);
+
+        OFstream os(dir/name + ".csv");
+        os  << "theta_deg,theta_min_deg,theta_max_deg,parcels,particles,"
+            << "mass_kg,mean_dE_over_E,stderr_dE_over_E,mean_impact_angle_deg,"
+            << "mean_impact_speed_m_s,mean_contacts,energy_lost_J,"
+            << "contour_length_per_depth_m" << nl;
+
+        for (label bin = 0; bin < nBins_; ++bin)
+        {
+            const scalar* b = &s[bin*NSUMS];
+            const scalar w = b[W];
+            scalar mean = 0, se = 0, alpha = 0, speed = 0, contacts = 0;
+            if (w > 0)
+            {
+                mean = b[WDE]/w;
+                alpha = b[WALPHA]/w;
+                speed = b[WSPEED]/w;
+                contacts = b[WCONTACTS]/w;
+                const scalar nEff = sqr(w)/b[W2];
+                const scalar var = max(b[WDE2]/w - sqr(mean), 0);
+                se = nEff > 1 ? sqrt(var/(nEff - 1)) : 0;
+            }
+            const scalar t0 = bin*binWidth_;
+            const scalar t1 = min((bin + 1)*binWidth_, 180.0);
+            os  << 0.5*(t0 + t1) << ',' << t0 << ',' << t1 << ','
+                << b[PARCELS] << ',' << w << ',' << b[WM] << ','
+                << mean << ',' << se << ',' << alpha << ',' << speed << ','
+                << contacts << ',' << b[WDEJ] << ','
+                << 2*degToRad(t1 - t0)*radius << nl;
+        }
+
+        OFstream osA(dir/name + "_impactAngle.csv");
+        osA << "alpha_min_deg,alpha_max_deg,particles" << nl;
+        forAll(a, i)
+        {
+            osA << i << ',' << i + 1 << ',' << a[i] << nl;
+        }
+
+        OFstream osV(dir/name + "_impactSpeed.csv");
+        osV << "speed_min_m_s,speed_max_m_s,particles" << nl;
+        const scalar dv = 1.2*referenceSpeed_/nSpeedBins_;
+        forAll(v, i)
+        {
+            osV << i*dv << ',' << (i + 1)*dv << ',' << v[i] << nl;
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,168 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+Class
+    Foam::wallStatistics
+
+Description
+    Statistics of the particle impacts on the wall patches, binned by the
+    polar angle theta from the stagnation point along the contour (Fig. 10
+    of Tsirkunov, Romanyuk & Panfilov): impacts (parcels and real particles),
+    mass, impact angle and speed (means and histograms), contacts per
+    rebound, and the kinetic energy loss of sect. 7
+    \f[
+        \Delta E_p = \tfrac12 [m v^{-2} + \Omega^- J \Omega^-]
+                   - \tfrac12 [m v^{+2} + \Omega^+ J \Omega^+],
+        \qquad E_p = \tfrac12 m v_{p\infty}^2
+    \f]
+    over the whole rebound (all its contacts). Per bin: the mean of
+    Delta E_p/E_p per impacting particle with its standard error (weights
+    nParticle; effective sample size (sum w)^2/sum w^2), and the energy lost
+    per unit contour length and per real particle injected.
+
+    theta is measured in the plane normal to the cylinder axis, between the
+    stagnation direction and the impact point as seen from the centre,
+    folded to [0, 180] deg (both halves of a symmetric body together).
+
+    Output: postProcessing/wallStatistics/<time>/<patch>.csv (bins),
+    <patch>_impactAngle.csv and <patch>_impactSpeed.csv (histograms); the
+    raw sums are kept in the cloud's state for restarts. Parallel: sums are
+    per rank and reduced on output.
+
+Usage
+    \verbatim
+    wallStatistics
+    {
+        patches             (cylinder);     // default: all wall patches
+        centre              (0 0 0);        // of the body [m]
+        stagnationDirection (-1 0 0);       // centre -> stagnation point
+        axis                (0 0 1);        // of the cylinder
+        binWidth            5;              // [deg]
+        referenceSpeed      600;            // v_p_infinity for E_p [m/s]
+        speedBins           60;             // histogram 0..1.2 v_p_inf
+    }
+    \endverbatim
+
+SourceFiles
+    wallStatistics.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef wallStatistics_H
+#define wallStatistics_H
+
+#include "fvMesh.H"
+#include "dictionary.H"
+#include "scalarList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                       Class wallStatistics Declaration
+\*---------------------------------------------------------------------------*/
+
+class wallStatistics
+{
+public:
+
+    //- Sums per bin, in the order of sumNames
+    enum sumIndex
+    {
+        PARCELS, W, W2, WM, WDE, WDE2, WALPHA, WSPEED, WCONTACTS, WDEJ,
+        NSUMS
+    };
+
+    static const char* sumNames[NSUMS];
+
+
+private:
+
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        labelList patches_;
+
+        //- Map patch index -> index in patches_ (-1: not sampled)
+        labelList patchSlot_;
+
+        vector centre_;
+        vector stagnationDirection_;
+        vector axis_;
+        scalar binWidth_;
+        label nBins_;
+        scalar referenceSpeed_;
+        label nSpeedBins_;
+
+        //- [slot][bin*NSUMS + sum]
+        List<scalarList> sums_;
+
+        //- Impact-angle histogram, 1 deg bins [slot][bin] (weights)
+        List<scalarList> angleHist_;
+
+        //- Impact-speed histogram [slot][bin] (weights)
+        List<scalarList> speedHist_;
+
+
+    // Private Member Functions
+
+        scalar theta(const point& x) const;
+
+
+public:
+
+    // Constructors
+
+        wallStatistics(const fvMesh& mesh, const dictionary& dict);
+
+
+    // Member Functions
+
+        scalar referenceSpeed() const { return referenceSpeed_; }
+
+        //- Record one impact of a parcel: incident velocity Uin, outward wall
+        //  normal nw, kinetic energies of one particle before and after,
+        //  its mass, the contacts of its rebound and the parcel's weight
+        void record
+        (
+            const label patchi,
+            const point& x,
+            const vector& Uin,
+            const vector& nw,
+            const scalar Ein,
+            const scalar Eout,
+            const scalar m,
+            const label contacts,
+            const scalar w
+        );
+
+        //- Parcel impacts on all ranks
+        label nImpactsTotal() const;
+
+        //- Raw sums for the restart state
+        void writeState(dictionary& dict) const;
+        void readState(const dictionary& dict);
+
+        //- Write the CSV files of the current time (master)
+        void write(const Time& runTime) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
