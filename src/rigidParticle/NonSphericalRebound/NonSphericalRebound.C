@@ -366,11 +366,10 @@ bool Foam::NonSphericalRebound::contact
         // Successive substitution from the frictionless value
         scalar s = dvc/Knn;
         converged = false;
-        bool solvable = true;
         for (label iter = 1; iter <= maxIterations_; ++iter)
         {
             nIterations = iter;
-            if (!(solvable = tangential(s)))
+            if (!tangential(s))
             {
                 break;
             }
@@ -384,45 +383,58 @@ bool Foam::NonSphericalRebound::contact
             }
         }
 
-        // Secant on f(s) = s - G(s) where substitution does not contract
-        if (!converged)
+        // Where substitution does not contract (or lands on s <= 0, a
+        // pulling wall): the residual f(s) = Knn s + Knt.T(s) - dv_c is
+        // -dv_c < 0 at s = 0 and grows like the Schur complement of K
+        // (> 0) for large s, so a root with s > 0 (a pushing, dissipative
+        // impulse) is bracketed: regula falsi (Illinois) on it
+        if (!converged || !(s > 0))
         {
-            auto residual = [&](const scalar x, bool& ok) -> scalar
+            auto residual = [&](const scalar x) -> scalar
             {
-                ok = tangential(x);
-                return ok ? x - normal() : 0;
+                tangential(x);
+                return Knn*x + Knt1*T1 + Knt2*T2 - dvc;
             };
 
-            bool ok0 = true, ok1 = true;
-            scalar s0 = dvc/Knn;
-            scalar s1 = 0.5*s0;
-            scalar f0 = residual(s0, ok0);
-            scalar f1 = residual(s1, ok1);
-            for
-            (
-                label iter = 1;
-                iter <= maxIterations_ && ok0 && ok1 && f1 != f0;
-                ++iter
-            )
+            scalar lo = 0, fLo = -dvc;
+            scalar hi = dvc/Knn, fHi = residual(hi);
+            for (label k = 0; k < 200 && !(fHi > 0); ++k)
+            {
+                lo = hi;
+                fLo = fHi;
+                hi *= 2;
+                fHi = residual(hi);
+            }
+
+            converged = false;
+            label side = 0;
+            for (label iter = 1; iter <= 4*maxIterations_ && fHi > 0; ++iter)
             {
                 ++nIterations;
-                const scalar s2 = s1 - f1*(s1 - s0)/(f1 - f0);
-                s0 = s1;
-                f0 = f1;
-                s1 = s2;
-                f1 = residual(s1, ok1);
-                if (ok1 && mag(s1 - s0) <= tolerance_*mag(s1))
+                const scalar x = (lo*fHi - hi*fLo)/(fHi - fLo);
+                const scalar f = residual(x);
+                s = x;
+                if (mag(f) <= tolerance_*dvc || (hi - lo) <= tolerance_*x)
                 {
                     converged = true;
                     break;
                 }
+                if (f < 0)
+                {
+                    lo = x;
+                    fLo = f;
+                    if (side == 1) fHi *= 0.5;
+                    side = 1;
+                }
+                else
+                {
+                    hi = x;
+                    fHi = f;
+                    if (side == -1) fLo *= 0.5;
+                    side = -1;
+                }
             }
-            s = s1;
-            if (!converged || !tangential(s))
-            {
-                converged = false;
-            }
-            (void)solvable;
+            tangential(s);
         }
 
         dV = s*nb + T1*t1 + T2*t2;
@@ -542,46 +554,43 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         const flightState s0(s);
         advance(s, dt, invJm, n, V);
 
+        // A touch is located at a gap in [floor - eps, floor - eps/2],
+        // floor = min(gap, 0): below the current gap, so a lowest point
+        // that is leaving the wall is never found again
+        const scalar floor = min(gap, 0);
         const scalar gapNew = s.z - shape.supportDistance(-s.nb);
-        if (gapNew < -eps)
+        if (gapNew < floor - eps)
         {
-            // Locate the touch (gap in [-eps, 0]) by regula falsi
-            // (Illinois) on the step length
-            const scalar target = -0.5*eps;
+            // Regula falsi (Illinois) on the step length
+            const scalar target = floor - 0.75*eps;
             scalar lo = 0, hi = dt;
             scalar fLo = gap - target, fHi = gapNew - target;
-            if (fLo > 0)
+            label side = 0;
+            for (label iter = 0; iter < 100; ++iter)
             {
-                label side = 0;
-                for (label iter = 0; iter < 100; ++iter)
+                const scalar tau = (lo*fHi - hi*fLo)/(fHi - fLo);
+                s = s0;
+                advance(s, tau, invJm, n, V);
+                const scalar f = s.z - shape.supportDistance(-s.nb) - target;
+                if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
                 {
-                    const scalar tau = (lo*fHi - hi*fLo)/(fHi - fLo);
-                    s = s0;
-                    advance(s, tau, invJm, n, V);
-                    const scalar f =
-                        s.z - shape.supportDistance(-s.nb) - target;
-                    if (mag(f) <= 0.5*eps || (hi - lo) <= SMALL*dt)
-                    {
-                        break;
-                    }
-                    if (f > 0)
-                    {
-                        lo = tau;
-                        fLo = f;
-                        if (side == 1) fHi *= 0.5;
-                        side = 1;
-                    }
-                    else
-                    {
-                        hi = tau;
-                        fHi = f;
-                        if (side == -1) fLo *= 0.5;
-                        side = -1;
-                    }
+                    break;
+                }
+                if (f > 0)
+                {
+                    lo = tau;
+                    fLo = f;
+                    if (side == 1) fHi *= 0.5;
+                    side = 1;
+                }
+                else
+                {
+                    hi = tau;
+                    fHi = f;
+                    if (side == -1) fLo *= 0.5;
+                    side = -1;
                 }
             }
-            // Else: started slightly inside, keep the end of the step; the
-            // contact there pushes the body out
         }
     }
 

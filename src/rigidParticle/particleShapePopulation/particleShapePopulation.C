@@ -99,9 +99,9 @@ void Foam::particleShapePopulation::normaliseFractions
         if (dictPtr)
         {
             FatalIOErrorInFunction(*dictPtr)
-                << "Entry 'fractions': at least one shape of "
-                << particleShape::shapeTypeNames
-                << " needs a fraction > 0" << exit(FatalIOError);
+                << "Entry 'fractions' has no positive fraction; allowed:"
+                << " fractions >= 0, at least one > 0, for the shapes "
+                << particleShape::shapeTypeNames << exit(FatalIOError);
         }
         FatalErrorInFunction
             << "No shape with a positive fraction" << exit(FatalError);
