@@ -43,6 +43,9 @@ Description
     (for the comparison with the independent Python implementation,
     tests/test_particle_forces.py).
 
+    -benchmark N: time N calls of each model through the base class
+    (nanoseconds per call, JSON).
+
     -drag|-lift|-torque 'dictionary text': construct that model from the
     dictionary (bad input must stop with a FatalIOError naming the entry).
 
@@ -58,6 +61,7 @@ Description
 #include "magnus.H"
 #include "dennis.H"
 
+#include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -455,6 +459,93 @@ static void writeJson(const fileName& file)
 }
 
 
+// * * * * * * * * * * * * * * * * Benchmark * * * * * * * * * * * * * * * * //
+
+template<class Function>
+static void timeIt
+(
+    bool& first,
+    const label N,
+    const std::string& name,
+    const Function& f
+)
+{
+    scalar sum = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (label k = 0; k < N; ++k)
+    {
+        sum += f(k & 1023);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const scalar ns =
+        std::chrono::duration<scalar, std::nano>(t1 - t0).count()/N;
+    std::cout
+        << (first ? "" : ", ") << "\"" << name << "_ns\": " << str(ns)
+        << ", \"" << name << "_sum\": " << str(sum);
+    first = false;
+}
+
+
+static void benchmark(const label N)
+{
+    // Inputs spread over the cylinder case's range, evaluated through the
+    // base-class (virtual) interface as the cloud will
+    const scalar rho = 0.0335*4, mu = 1.5e-5, c = 320, rhop = 2650;
+    List<scalar> U(1024), r(1024);
+    List<vector> Ur(1024), dOmega(1024);
+    Random rnd(5);
+    forAll(U, i)
+    {
+        U[i] = pow(10, rnd.position<scalar>(-2, 2.8));
+        r[i] = pow(10, rnd.position<scalar>(-6.3, -5));
+        Ur[i] = U[i]*(rnd.sample01<vector>() - vector::uniform(0.5));
+        dOmega[i] = 1e5*(rnd.sample01<vector>() - vector::uniform(0.5));
+    }
+
+    std::cout << "{";
+    bool first = true;
+
+    for (const word t : {"henderson", "stokes", "schillerNaumann"})
+    {
+        autoPtr<dragModel> m(dragModel::New(makeDict("type " + t + ";")));
+        const dragModel& dm = m();
+        timeIt
+        (
+            first, N, t + "_relaxationRate",
+            [&](const label i)
+            {
+                return dm.relaxationRate(U[i], r[i], rhop, rho, mu, c);
+            }
+        );
+    }
+    {
+        autoPtr<liftModel> m(liftModel::New(makeDict("type magnus;")));
+        const liftModel& lm = m();
+        timeIt
+        (
+            first, N, "magnus_force",
+            [&](const label i)
+            {
+                return lm.force(rho, mu, r[i], Ur[i], dOmega[i]).x();
+            }
+        );
+    }
+    {
+        autoPtr<torqueModel> m(torqueModel::New(makeDict("type dennis;")));
+        const torqueModel& tm = m();
+        timeIt
+        (
+            first, N, "dennis_coeff",
+            [&](const label i)
+            {
+                return tm.coeff(rho, mu, r[i], mag(dOmega[i]));
+            }
+        );
+    }
+    std::cout << "}" << std::endl;
+}
+
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -466,9 +557,15 @@ int main(int argc, char *argv[])
     argList::addOption("drag", "dict", "Construct a drag model from text");
     argList::addOption("lift", "dict", "Construct a lift model from text");
     argList::addOption("torque", "dict", "Construct a torque model from text");
+    argList::addOption("benchmark", "N", "Time N calls of each model (JSON)");
 
     argList args(argc, argv, false, true);
 
+    if (args.found("benchmark"))
+    {
+        benchmark(args.opt<label>("benchmark"));
+        return 0;
+    }
     if (args.found("drag"))
     {
         autoPtr<dragModel> m(dragModel::New(makeDict(args.opt("drag"))));

@@ -69,6 +69,7 @@ Foam::scalar Foam::dragModels::henderson::CdSubsonic
 {
     const scalar S = Mach*sqrtHalfGamma_;
     const scalar sqrtRe = sqrt(Re);
+    const scalar M2 = sqr(Mach);
 
     // Continuum-to-free-molecular viscous term
     const scalar viscous =
@@ -80,7 +81,7 @@ Foam::scalar Foam::dragModels::henderson::CdSubsonic
     {
         const scalar a = 0.03*Re + 0.48*sqrtRe;
         pressure =
-            ((4.5 + 0.38*a)/(1 + a) + 0.1*sqr(Mach) + 0.2*pow(Mach, 8))
+            ((4.5 + 0.38*a)/(1 + a) + 0.1*M2 + 0.2*sqr(sqr(M2)))
            *expMinusRatio(0.5*Mach, sqrtRe);
     }
 
