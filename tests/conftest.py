@@ -27,3 +27,14 @@ def case_copy(tmp_path: Path):
         return copy_case(PROJECT_DIR / "tutorials" / relative, tmp_path / Path(relative).name)
 
     return _copy
+
+
+@pytest.fixture(scope="session")
+def coarse_gas_case() -> Path:
+    """Folder of the converged coarse gas case (run once, shared by all workers and sessions).
+
+    Read-only: copy what you need to change. See dustyfoam.gascase.ensure_gas_case.
+    """
+    from dustyfoam.gascase import ensure_gas_case
+
+    return ensure_gas_case("coarse")

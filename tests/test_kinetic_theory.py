@@ -27,6 +27,7 @@ from dustyfoam.kinetic import (
     CoolingCase,
     RoughSpheres,
     collision_frequency,
+    collision_frequency_per_mass,
     mean_relative_speed,
 )
 
@@ -54,6 +55,9 @@ def test_collision_frequency() -> None:
     # n pi d^2 <g>
     assert collision_frequency(n, d, kT, m) == pytest.approx(
         n * math.pi * d * d * mean_relative_speed(kT, m), rel=1e-14
+    )
+    assert collision_frequency_per_mass(n, d, kT / m) == pytest.approx(
+        collision_frequency(n, d, kT, m), rel=1e-14
     )
     # scaling: linear in n, quadratic in d, sqrt in T/m
     assert collision_frequency(2 * n, d, kT, m) == pytest.approx(2 * collision_frequency(n, d, kT, m))

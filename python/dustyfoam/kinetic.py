@@ -81,6 +81,15 @@ def collision_frequency(n: float, d: float, kT: float, m: float) -> float:
     return 4.0 * n * d * d * math.sqrt(math.pi * kT / m)
 
 
+def collision_frequency_per_mass(n: float, d: float, theta: float) -> float:
+    """The same with the temperature per unit mass ``theta = kT/m = <|v - w|^2>/3`` [m^2/s^2].
+
+    ``4 n d^2 sqrt(pi theta)``: the form for a code that stores the
+    granular temperature per unit mass rather than in joules per particle.
+    """
+    return 4.0 * n * d * d * math.sqrt(math.pi * theta)
+
+
 # --------------------------------------------------------------------------- #
 # Rough inelastic spheres
 # --------------------------------------------------------------------------- #

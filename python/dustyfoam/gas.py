@@ -1,0 +1,338 @@
+"""Gas-phase case steps: input checks, a shock-fitted initial field, and the summary.
+
+Usage (from a case folder, after ``. etc/bashrc``)::
+
+    python -m dustyfoam.gas check   [-case DIR]   # caseParameters and mesh patches
+    python -m dustyfoam.gas init    [-case DIR]   # 0/ from Billig's bow shock
+    python -m dustyfoam.gas summary [-case DIR]   # postProcessing/gasSummary.json
+
+``init`` replaces the impulsive uniform start (which crashes rhoCentralFoam on
+this case) by the free stream upstream of Billig's predicted bow shock and the
+local oblique-shock state behind it, with the velocity ramped linearly to zero
+over one predicted standoff distance from the wall. It needs the cell centres
+in ``0/C`` (``postProcess -func writeCellCentres -time 0``).
+
+Summary conventions:
+
+- ``standoff_m``: distance from the stagnation point to where the pressure on
+  the stagnation line crosses the mean of p_inf and the normal-shock p2;
+- ``p_stag_Pa``: wall pressure at the stagnation point (mean of the two wall
+  faces next to the axis);
+- ``q_stag_W_m2``: heat flux **into the wall** at the stagnation point (negative
+  when the wall heats the gas, as here: T_w = 300 K > T_0 = 267.9 K); OpenFOAM's
+  ``wallHeatFlux`` field has the opposite sign (positive from wall to gas);
+- ``cd``: drag coefficient per unit span of the forebody in the domain (the
+  forward half, pressure relative to p_inf, plus friction), on D and q_inf.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import subprocess
+import sys
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from foamlib import FoamFile, FoamFieldFile
+
+from dustyfoam.freestream import CaseParameterError, FreeStream, read_free_stream
+
+REQUIRED_PATCHES: dict[str, str] = {
+    "inlet": "patch",
+    "outlet": "patch",
+    "cylinder": "wall",
+    "frontAndBack": "empty",
+}
+"""Patches the gas case needs, with their types."""
+
+
+class GasCaseError(RuntimeError):
+    """The case is incomplete or its results are unusable."""
+
+
+def free_stream(case: Path) -> FreeStream:
+    return read_free_stream(case / "constant" / "caseParameters")
+
+
+# ----------------------------------------------------------------------------
+# check
+# ----------------------------------------------------------------------------
+
+
+def check_case(case: Path) -> FreeStream:
+    """Check caseParameters and, if the mesh exists, its patches and their types."""
+    fs = free_stream(case)
+    boundary = case / "constant" / "polyMesh" / "boundary"
+    if boundary.is_file():
+        patches = read_boundary(boundary)
+        for name, kind in REQUIRED_PATCHES.items():
+            if name not in patches:
+                raise GasCaseError(f"mesh {boundary}: patch '{name}' is missing (have: {', '.join(patches)})")
+            if patches[name]["type"] != kind:
+                raise GasCaseError(f"mesh {boundary}: patch '{name}' has type {patches[name]['type']}, needs {kind}")
+    return fs
+
+
+def read_boundary(boundary: Path) -> dict[str, dict[str, object]]:
+    """Patches of a polyMesh/boundary file: name -> {type, nFaces, startFace}."""
+    text = boundary.read_text()
+    body = text[text.index("(", text.index("FoamFile") + text[text.index("FoamFile"):].index("}")) + 1 :]
+    patches: dict[str, dict[str, object]] = {}
+    for name, content in re.findall(r"(\w+)\s*\{([^}]*)\}", body):
+        entries = dict(re.findall(r"(\w+)\s+([^;]+);", content))
+        patches[name] = {
+            "type": entries.get("type", "").strip(),
+            "nFaces": int(entries.get("nFaces", 0)),
+            "startFace": int(entries.get("startFace", 0)),
+        }
+    return patches
+
+
+# ----------------------------------------------------------------------------
+# init
+# ----------------------------------------------------------------------------
+
+
+def billig_initial_state(fs: FreeStream, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """U, p, T at points ``xy`` (n, 2): free stream ahead of Billig's shock, oblique-shock state behind."""
+    x, y = xy[:, 0], xy[:, 1]
+    M, g = fs.mach, fs.gamma
+    tan_mu = math.tan(math.asin(1 / M))
+    Rc = fs.billig_shock_radius
+    xs = np.array([fs.billig_shock_x(float(v)) for v in y])
+    behind = x > xs
+
+    # Shock tangent (dx_s/dy, 1) and the local normal Mach number
+    s = y * tan_mu / Rc
+    dxdy = Rc / tan_mu**2 * s * tan_mu / Rc / np.sqrt(1 + s**2)
+    t = np.column_stack([dxdy, np.ones_like(dxdy)])
+    t /= np.linalg.norm(t, axis=1)[:, None]
+    sin_beta = 1 / np.sqrt(1 + dxdy**2)
+    Mn = np.maximum(M * sin_beta, 1.0)
+    p_ratio = 1 + 2 * g / (g + 1) * (Mn**2 - 1)
+    rho_ratio = (g + 1) * Mn**2 / ((g - 1) * Mn**2 + 2)
+
+    u_inf = np.array([fs.Uinf, 0.0])
+    ut = (t @ u_inf)[:, None] * t
+    un = u_inf[None, :] - ut
+    U2 = ut + un / rho_ratio[:, None]
+    ramp = np.clip((np.hypot(x, y) - 0.5 * fs.D) / fs.billig_standoff, 0.0, 1.0)
+    U2 *= ramp[:, None]
+
+    n = len(x)
+    U = np.zeros((n, 3))
+    U[:, :2] = np.where(behind[:, None], U2, u_inf[None, :])
+    p = np.where(behind, fs.pInf * p_ratio, fs.pInf)
+    T = np.where(behind, fs.TInf * p_ratio / rho_ratio, fs.TInf)
+    return U, p, T
+
+
+def write_initial_fields(case: Path, time: str = "0") -> int:
+    """Overwrite the internal fields of ``time``/U, p, T with ``billig_initial_state``."""
+    fs = free_stream(case)
+    cfile = case / time / "C"
+    if not cfile.is_file():
+        raise GasCaseError(f"no cell centres {cfile}: run 'postProcess -func writeCellCentres -time {time}'")
+    C = np.asarray(FoamFieldFile(cfile).internal_field, dtype=float)
+    U, p, T = billig_initial_state(fs, C[:, :2])
+    for name, values in (("U", U), ("p", p), ("T", T)):
+        _replace_internal_field(case / time / name, values)
+    return len(C)
+
+
+def _replace_internal_field(field: Path, values: np.ndarray) -> None:
+    """Write ``values`` as the nonuniform internalField of an (expanded) field file."""
+    expanded = subprocess.run(
+        ["foamDictionary", "-expand", str(field)], capture_output=True, text=True, check=True
+    ).stdout
+    if values.ndim == 1:
+        kind, body = "scalar", "\n".join(f"{v:.10g}" for v in values)
+    else:
+        kind, body = "vector", "\n".join(f"({a:.10g} {b:.10g} {c:.10g})" for a, b, c in values)
+    entry = f"internalField   nonuniform List<{kind}>\n{len(values)}\n(\n{body}\n)\n;"
+    new, count = re.subn(r"^internalField\s[^;]*;", lambda _: entry, expanded, count=1, flags=re.M)
+    if count != 1:
+        raise GasCaseError(f"{field}: no internalField entry")
+    field.write_text(new)
+
+
+# ----------------------------------------------------------------------------
+# summary
+# ----------------------------------------------------------------------------
+
+
+@dataclass
+class GasSummary:
+    """What the steady gas solution gives at the stagnation point and on the body."""
+
+    standoff_m: float
+    p_stag_Pa: float
+    q_stag_W_m2: float
+    cd: float
+    cells: int
+    iterations: int
+    wall_time_s: float
+    converged: bool
+    time: str
+    mach: float
+    reynolds: float
+    standoff_billig_m: float
+    p_pitot_Pa: float
+    T0_K: float
+
+
+def latest_time(case: Path) -> str:
+    times = [p.name for p in case.iterdir() if p.is_dir() and _is_number(p.name) and float(p.name) > 0]
+    if not times:
+        raise GasCaseError(f"{case}: no solution time folder (has the solver run?)")
+    return max(times, key=float)
+
+
+def _is_number(name: str) -> bool:
+    try:
+        float(name)
+    except ValueError:
+        return False
+    return True
+
+
+def summarize(case: Path, log: Path | None = None) -> GasSummary:
+    """Stagnation-point values, standoff and drag of the latest time of ``case``."""
+    fs = free_stream(case)
+    time = latest_time(case)
+    C = np.asarray(FoamFieldFile(case / "0" / "C").internal_field, dtype=float)
+    p = np.asarray(FoamFieldFile(case / time / "p").internal_field, dtype=float)
+    if p.ndim == 0:
+        p = np.full(len(C), float(p))
+
+    boundary = read_boundary(case / "constant" / "polyMesh" / "boundary")
+    wall = boundary["cylinder"]
+    start, nf = int(wall["startFace"]), int(wall["nFaces"])
+    owner = _read_label_list(case / "constant" / "polyMesh" / "owner")[start : start + nf]
+    Cf = np.asarray(FoamFieldFile(case / "0" / "C").boundary_field["cylinder"]["value"], dtype=float)
+    stag = np.argsort(np.abs(Cf[:, 1]))[:2]
+    p_stag = float(np.mean(p[owner[stag]]))
+
+    qfile = FoamFieldFile(case / time / "wallHeatFlux")
+    q_wall = np.asarray(qfile.boundary_field["cylinder"]["value"], dtype=float)
+    q_stag = -float(np.mean(q_wall[stag]))  # into the wall
+
+    standoff = stagnation_line_standoff(fs, C, p)
+    cd = _last_cd(case)
+    iterations, wall_time, converged = _log_facts(log or case / "log.rhoCentralFoam")
+    return GasSummary(
+        standoff_m=standoff,
+        p_stag_Pa=p_stag,
+        q_stag_W_m2=q_stag,
+        cd=cd,
+        cells=len(C),
+        iterations=iterations,
+        wall_time_s=wall_time,
+        converged=converged,
+        time=time,
+        mach=fs.mach,
+        reynolds=fs.reynolds,
+        standoff_billig_m=fs.billig_standoff,
+        p_pitot_Pa=fs.pPitot,
+        T0_K=fs.T0,
+    )
+
+
+def stagnation_line(C: np.ndarray) -> np.ndarray:
+    """Indices of the row of cells next to the axis upstream of the body, ordered upstream to wall."""
+    x, y = C[:, 0], C[:, 1]
+    ahead = x < 0
+    angle = np.abs(np.arctan2(y, -x))
+    row = ahead & (angle <= 1.5 * angle[ahead].min())
+    row &= y > 0
+    idx = np.nonzero(row)[0]
+    return idx[np.argsort(x[idx])]
+
+
+def stagnation_line_standoff(fs: FreeStream, C: np.ndarray, p: np.ndarray) -> float:
+    """Standoff: wall to where p on the stagnation line first exceeds (p_inf + p2)/2."""
+    idx = stagnation_line(C)
+    r = np.hypot(C[idx, 0], C[idx, 1])
+    pl = p[idx]
+    level = 0.5 * (fs.pInf + fs.p2)
+    above = np.nonzero(pl > level)[0]
+    if len(above) == 0 or above[0] == 0:
+        raise GasCaseError("no bow shock found on the stagnation line")
+    i = above[0]
+    r_shock = r[i - 1] + (level - pl[i - 1]) * (r[i] - r[i - 1]) / (pl[i] - pl[i - 1])
+    return float(r_shock - 0.5 * fs.D)
+
+
+def _read_label_list(path: Path) -> np.ndarray:
+    data = FoamFile(path)[None]
+    return np.asarray(data, dtype=int)
+
+
+def _last_cd(case: Path) -> float:
+    files = sorted((case / "postProcessing" / "forceCoeffs").glob("*/coefficient*.dat"), key=lambda f: float(f.parent.name))
+    if not files:
+        files = sorted((case / "postProcessing" / "forceCoeffs").glob("*/forceCoeffs*.dat"))
+    if not files:
+        raise GasCaseError(f"{case}: no forceCoeffs output")
+    header, last = None, None
+    for line in files[-1].read_text().splitlines():
+        if line.startswith("#"):
+            header = line.lstrip("#").split()
+        elif line.strip():
+            last = line.split()
+    if header is None or last is None:
+        raise GasCaseError(f"{files[-1]}: empty")
+    return float(last[header.index("Cd")])
+
+
+def _log_facts(log: Path) -> tuple[int, float, bool]:
+    """Iterations, wall-clock seconds and whether runTimeControl stopped the run."""
+    if not log.is_file():
+        raise GasCaseError(f"no solver log {log}")
+    text = log.read_text()
+    times = re.findall(r"^Time = (\S+)", text, flags=re.M)
+    clocks = re.findall(r"ClockTime = (\S+) s", text)
+    if not times or not clocks:
+        raise GasCaseError(f"{log}: no time steps")
+    start = re.search(r"Starting time loop", text)
+    first = float(times[0]) - 1 if start else 0.0
+    return int(round(float(times[-1]) - first)), float(clocks[-1]), "condition satisfied" in text
+
+
+def write_summary(case: Path) -> GasSummary:
+    summary = summarize(case)
+    out = case / "postProcessing" / "gasSummary.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(asdict(summary), indent=2) + "\n")
+    return summary
+
+
+# ----------------------------------------------------------------------------
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m dustyfoam.gas", description=__doc__.split("\n")[0])
+    parser.add_argument("step", choices=("check", "init", "summary"))
+    parser.add_argument("-case", default=".")
+    args = parser.parse_args(argv)
+    case = Path(args.case).resolve()
+    try:
+        if args.step == "check":
+            fs = check_case(case)
+            print(f"case {case.name}: M = {fs.mach:.4f}, Re_D = {fs.reynolds:.4g}, p0' = {fs.pPitot:.1f} Pa: ok")
+        elif args.step == "init":
+            n = write_initial_fields(case)
+            print(f"initial field from Billig's bow shock written to {n} cells")
+        else:
+            s = write_summary(case)
+            print(json.dumps(asdict(s), indent=2))
+    except (CaseParameterError, GasCaseError, KeyError) as err:
+        sys.exit(f"dustyfoam.gas {args.step}: error: {err}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,126 @@
+"""The gas case tutorials/cylinderM3/gas on the coarse level: physics, symmetry, parallel, bad input.
+
+Conventions: the free stream runs along +x, the body centre is the origin;
+``q_stag_W_m2`` is the heat flux *into the wall* (negative here: the 300 K
+wall is hotter than T0 = 267.9 K and heats the gas).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from foamlib import FoamFieldFile
+from scipy.spatial import cKDTree
+
+from dustyfoam.freestream import read_free_stream
+from dustyfoam.gas import latest_time
+from dustyfoam.gascase import ensure_gas_case
+
+GAS = "cylinderM3/gas"
+KEYS = ("standoff_m", "p_stag_Pa", "q_stag_W_m2", "cd", "cells", "iterations", "wall_time_s")
+
+
+def summary(case: Path) -> dict:
+    return json.loads((case / "postProcessing" / "gasSummary.json").read_text())
+
+
+def fields(case: Path) -> dict[str, np.ndarray]:
+    time = latest_time(case)
+    out = {"C": np.asarray(FoamFieldFile(case / "0" / "C").internal_field, dtype=float)}
+    for name in ("p", "T", "U"):
+        out[name] = np.asarray(FoamFieldFile(case / time / name).internal_field, dtype=float)
+    return out
+
+
+# --- bad input: stops at once, naming the culprit (no solver run)
+
+
+def test_negative_temperature_stops_allrun(case_copy) -> None:
+    case = case_copy(GAS)
+    subprocess.run(["foamDictionary", "constant/caseParameters", "-entry", "TInf", "-set", "-88.7"], cwd=case, check=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert "'TInf'" in proc.stderr and "positive" in proc.stderr
+    assert not (case / "constant" / "polyMesh").exists()
+
+
+def test_unknown_level_stops_allrun(case_copy) -> None:
+    case = case_copy(GAS)
+    proc = subprocess.run(["./Allrun", "-level", "superfine"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert "unknown mesh level 'superfine'" in proc.stderr
+
+
+# --- the steady coarse solution (run once per session, cached by input hash)
+
+
+@pytest.mark.slow
+def test_summary_complete(coarse_gas_case: Path) -> None:
+    s = summary(coarse_gas_case)
+    for key in KEYS:
+        assert key in s
+    assert s["converged"], "stopped by the iteration cap, not by the steady-state monitor"
+    assert s["iterations"] < 40000
+    assert (coarse_gas_case / "case.foam").is_file()
+    time = coarse_gas_case / latest_time(coarse_gas_case)
+    for name in ("Ma", "wallHeatFlux", "Cp", "wallShearStress"):
+        assert (time / name).is_file(), f"{name} not written for ParaView"
+
+
+@pytest.mark.slow
+def test_standoff(coarse_gas_case: Path) -> None:
+    """Billig's correlation gives 6.13 mm, a grid-converged inviscid solution ~6.6 mm."""
+    assert 6.1e-3 <= summary(coarse_gas_case)["standoff_m"] <= 6.8e-3
+
+
+@pytest.mark.slow
+def test_stagnation_pressure_is_pitot(coarse_gas_case: Path) -> None:
+    fs = read_free_stream(coarse_gas_case / "constant" / "caseParameters")
+    assert fs.pPitot == pytest.approx(11.50e3, rel=1e-3)
+    assert summary(coarse_gas_case)["p_stag_Pa"] == pytest.approx(11.50e3, rel=0.01)
+
+
+@pytest.mark.slow
+def test_wall_heats_the_gas(coarse_gas_case: Path) -> None:
+    fs = read_free_stream(coarse_gas_case / "constant" / "caseParameters")
+    assert fs.T0 < fs.Tw
+    assert summary(coarse_gas_case)["q_stag_W_m2"] < 0  # into the wall: negative
+
+
+@pytest.mark.slow
+def test_free_stream_undisturbed_upstream(coarse_gas_case: Path) -> None:
+    fs = read_free_stream(coarse_gas_case / "constant" / "caseParameters")
+    f = fields(coarse_gas_case)
+    x, y = f["C"][:, 0], f["C"][:, 1]
+    shock = np.array([fs.billig_shock_x(v) for v in y])
+    ahead = x < shock - 0.2 * fs.D  # well ahead of the predicted bow shock
+    assert ahead.sum() > 100
+    assert np.allclose(f["p"][ahead], fs.pInf, rtol=1e-3)
+    assert np.allclose(f["T"][ahead], fs.TInf, rtol=1e-3)
+    assert np.allclose(f["U"][ahead], [fs.Uinf, 0, 0], atol=1e-3 * fs.Uinf)
+
+
+@pytest.mark.slow
+def test_symmetric_about_the_axis(coarse_gas_case: Path) -> None:
+    f = fields(coarse_gas_case)
+    C = f["C"][:, :2]
+    dist, mirror = cKDTree(C).query(C * np.array([1.0, -1.0]))
+    assert dist.max() < 1e-9
+    scale = {"p": f["p"].max(), "T": f["T"].max()}
+    for name, ref in scale.items():
+        assert np.abs(f[name] - f[name][mirror]).max() < 1e-3 * ref, name
+    U, Um = f["U"], f["U"][mirror]
+    assert np.abs(U[:, 0] - Um[:, 0]).max() < 1e-3 * np.abs(U).max()
+    assert np.abs(U[:, 1] + Um[:, 1]).max() < 1e-3 * np.abs(U).max()
+
+
+@pytest.mark.slow
+def test_parallel_agrees_with_serial(coarse_gas_case: Path) -> None:
+    serial = summary(coarse_gas_case)
+    parallel = summary(ensure_gas_case("coarse", parallel=True))
+    for key in ("standoff_m", "p_stag_Pa"):
+        assert parallel[key] == pytest.approx(serial[key], rel=0.005), key
