@@ -148,6 +148,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "vector.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -214,6 +215,13 @@ public:
 
 
         // Kinematics
+
+            //- Hard-sphere collision cross-section pi (r_i + r_j)^2 [m^2]
+            //  (the DSMC collision rate of a pair is sigma |g|)
+            static scalar crossSection(const scalar ri, const scalar rj)
+            {
+                return constant::mathematical::pi*sqr(ri + rj);
+            }
 
             //- Relative velocity of the contact points, eq. (14)
             inline static vector contactVelocity

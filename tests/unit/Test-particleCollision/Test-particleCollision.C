@@ -301,6 +301,12 @@ static void selfChecks()
         check(d.beta() == -0.9, "beta = -a_pt");
         const roughSphereCollision e(makeDict("apn 0.7; apt -0.2;"));
         check(e.apn() == 0.7 && e.apt() == -0.2, "entries apn, apt read");
+        check
+        (
+            mag(roughSphereCollision::crossSection(1, 2)
+          - 9*constant::mathematical::pi) < 1e-14,
+            "cross-section pi (r_i + r_j)^2"
+        );
     }
 
     Info<< "sampleContactNormal" << nl;
