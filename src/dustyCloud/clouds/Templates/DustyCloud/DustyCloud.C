@@ -17,6 +17,8 @@ License
 #include "CollisionModel.H"
 #include "meshTools.H"
 #include "emptyPolyPatch.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -145,7 +147,12 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     nLost_(0),
     nWallHits_(0),
     nEscaped_(mesh.boundaryMesh().size(), Zero),
-    nLostWarnings_(0)
+    nLostWarnings_(0),
+    nHistoryParcels_
+    (
+        properties_.subOrEmptyDict("parcelHistory")
+       .getOrDefault<label>("nParcels", 0)
+    )
 {
     if (maxCo_ <= 0 || maxCo_ > 10)
     {
@@ -320,6 +327,72 @@ void Foam::DustyCloud<ParcelType>::evolve()
     collision_->collide();
 
     phaseFields_.sample(*this, mesh_.time().value());
+
+    if (nHistoryParcels_ > 0)
+    {
+        writeHistory();
+    }
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::writeHistory() const
+{
+    // id t x y z Ux Uy Uz omegax omegay omegaz
+    DynamicList<FixedList<scalar, 11>> rows;
+    for (const parcelType& p : *this)
+    {
+        if (p.origProc() == 0 && p.origId() < nHistoryParcels_)
+        {
+            const vector x(p.position());
+            rows.append
+            (
+                FixedList<scalar, 11>
+                ({
+                    scalar(p.origId()), mesh_.time().value(),
+                    x.x(), x.y(), x.z(),
+                    p.U().x(), p.U().y(), p.U().z(),
+                    p.omega().x(), p.omega().y(), p.omega().z()
+                })
+            );
+        }
+    }
+
+    List<List<FixedList<scalar, 11>>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = rows;
+    Pstream::gatherList(all);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const fileName dir(mesh_.time().globalPath()/"postProcessing");
+    mkDir(dir);
+    const fileName file(dir/"parcelHistory.csv");
+    const bool fresh = !isFile(file);
+    OFstream os
+    (
+        file, IOstream::ASCII, IOstream::currentVersion,
+        IOstream::UNCOMPRESSED, true
+    );
+    os.precision(12);
+    if (fresh)
+    {
+        os  << "id,t,x,y,z,Ux,Uy,Uz,omegax,omegay,omegaz" << nl;
+    }
+    for (const auto& procRows : all)
+    {
+        for (const auto& r : procRows)
+        {
+            os  << label(r[0]);
+            for (label i = 1; i < 11; ++i)
+            {
+                os  << ',' << r[i];
+            }
+            os  << nl;
+        }
+    }
 }
 
 

@@ -44,6 +44,9 @@ Usage
     wallStatistics  { centre (0 0 0); stagnationDirection (-1 0 0);
                       binWidth 5; referenceSpeed 600; }
     phaseFields     { averagingStart 0; }
+    parcelHistory   { nParcels 4; }  // optional: every step, the state of
+                                     // the first parcels injected, in
+                                     // postProcessing/parcelHistory.csv
     \endverbatim
 
 SourceFiles
@@ -140,6 +143,9 @@ private:
         //- Rate of lost-parcel warnings
         label nLostWarnings_;
 
+        //- Parcels whose history is written (origProc 0, origId below)
+        label nHistoryParcels_;
+
 
     // Private Member Functions
 
@@ -148,6 +154,9 @@ private:
         void readState();
 
         void writeState() const;
+
+        //- Append the tracked parcels' state to parcelHistory.csv
+        void writeHistory() const;
 
         //- No copy
         DustyCloud(const DustyCloud&) = delete;
