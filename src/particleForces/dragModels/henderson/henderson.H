@@ -76,6 +76,12 @@ Description
     1.08937; (1000, 0.8): 0.583900; (100, 2): 1.45026; (10, 3): 1.83403;
     (50, 1.75): 1.63752.
 
+    Rarefaction at zero slip: C_D Re -> 24/(1 + (S/Re)[4.33 + f exp(-0.247
+    Re/S)]) with S/Re = sqrt(gamma/2) mu/(rho d c) fixed by the gas and the
+    particle.  In the paper's cylinder case this lengthens the response time
+    of a 1 um sphere from Stokes's 25.6 us to 132 us in the free stream
+    (9.4 -> 23.8 us behind the normal shock); 10 um: 2.56 -> 3.41 ms.
+
     gamma: the gas's ratio of specific heats enters only through S and is
     read from this model's dictionary (default 1.4, air); the cloud, which
     knows the gas thermophysical model, should set the entry from it when it
