@@ -441,6 +441,8 @@ template<class ParcelType>
 void Foam::DustyCloud<ParcelType>::writeFields() const
 {
     ParcelType::writeFields(*this);
+    collision_->write();
+    injection_->write();
     writeState();
     wallStatistics_.write(mesh_.time());
     phaseFields_.write(*this);

@@ -110,6 +110,11 @@ public:
 
         //- Collide the parcels of the current time step
         virtual void collide() = 0;
+
+        //- Write the model's fields and state at a write time (the state
+        //  for a restart goes into the cloud's state dictionary)
+        virtual void write() const
+        {}
 };
 
 

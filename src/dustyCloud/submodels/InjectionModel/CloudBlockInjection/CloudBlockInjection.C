@@ -63,7 +63,8 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     size_(sizeDistribution::New(this->coeffDict().subDict("sizeDistribution"))),
     shapes_(this->coeffDict().subDict("shapes")),
     injected_(false),
-    locateTime_(0)
+    locateTime_(0),
+    nParticle_(0)
 {
     const dictionary& coeffs = this->coeffDict();
 
@@ -109,30 +110,21 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::CloudBlockInjection<CloudType>::inject()
+void Foam::CloudBlockInjection<CloudType>::generate()
 {
-    CloudType& cloud = this->owner();
-    const fvMesh& mesh = cloud.mesh();
-    const Time& runTime = mesh.time();
+    const fvMesh& mesh = this->owner().mesh();
 
-    if (injected_ || runTime.value() + 0.5*runTime.deltaTValue() < SOI_)
-    {
-        return;
-    }
-
-    const clockTime clock;
-
-    const boundBox& bb = mesh.bounds();
+    // The global bounds: a candidate is the same on every rank
+    const boundBox bb(mesh.points(), true);
     const bool twoD = mesh.nSolutionD() == 2;
     const scalar depth = bb.span().z();
     const scalar zMid = 0.5*(bb.min().z() + bb.max().z());
     const scalar Vblock = length_*width_*depth;
 
-    // Candidates: the same on every rank, each from its own random stream
-    List<point> positions(nParcels_);
-    List<vector> halfAxes(nParcels_);
-    List<quaternion> orientations(nParcels_);
-    labelList shapes(nParcels_);
+    positions_.setSize(nParcels_);
+    halfAxes_.setSize(nParcels_);
+    orientations_.setSize(nParcels_);
+    shapeTypes_.setSize(nParcels_);
     scalar sumVp = 0;
 
     for (label i = 0; i < nParcels_; ++i)
@@ -149,38 +141,94 @@ void Foam::CloudBlockInjection<CloudType>::inject()
         {
             x.z() = bb.min().z() + depth*zRand;
         }
-        positions[i] = x;
+        positions_[i] = x;
 
         const particleShape::shapeType type = shapes_.sampleType(rnd);
         const scalar d = size_->sample(rnd);
-        halfAxes[i] = shapes_.sampleHalfAxes(type, 0.5*d, rnd);
-        shapes[i] = static_cast<label>(type);
-        orientations[i] = uniformRandomOrientation(rnd);
+        halfAxes_[i] = shapes_.sampleHalfAxes(type, 0.5*d, rnd);
+        shapeTypes_[i] = static_cast<label>(type);
+        orientations_[i] = uniformRandomOrientation(rnd);
 
-        sumVp += particleShape(type, halfAxes[i], shapes_.cut()).volume();
+        sumVp += particleShape(type, halfAxes_[i], shapes_.cut()).volume();
     }
 
-    const scalar nParticle = volumeFraction_*Vblock/sumVp;
+    nParticle_ = volumeFraction_*Vblock/sumVp;
+}
+
+
+template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::addCandidate
+(
+    const label i,
+    const point& x,
+    const label celli
+)
+{
+    CloudType& cloud = this->owner();
+
+    const vector U = gasVelocity_ ? cloud.gas().cellState(celli).U : U0_;
+    const particleShape shape(shapeTypes_[i], halfAxes_[i], shapes_.cut());
+
+    cloud.addParcel
+    (
+        new typename CloudType::parcelType
+        (
+            cloud.mesh(), x, celli, U, omega0_, orientations_[i],
+            halfAxes_[i], density_, shape.volumeEquivalentRadius(),
+            nParticle_, shapeTypes_[i]
+        )
+    );
+}
+
+
+template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::setState
+(
+    const word& key,
+    const dictionary& value
+)
+{
+    dictionary& st = this->owner().state();
+    st.set(key, value);
+}
+
+
+template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::inject()
+{
+    CloudType& cloud = this->owner();
+    const fvMesh& mesh = cloud.mesh();
+    const Time& runTime = mesh.time();
+
+    if (injected_ || runTime.value() + 0.5*runTime.deltaTValue() < SOI_)
+    {
+        return;
+    }
+
+    const clockTime clock;
+
+    generate();
 
     // Walk order: strips across y, x alternating, so neighbours are close
     const scalar strip = max(width_/20, SMALL);
     SortableList<scalar> key(nParcels_);
-    forAll(positions, i)
+    forAll(positions_, i)
     {
-        const label s = label((positions[i].y() - origin_.y())/strip);
-        const scalar xi = (positions[i].x() - origin_.x())/length_;
+        const label s = label((positions_[i].y() - origin_.y())/strip);
+        const scalar xi = (positions_[i].x() - origin_.x())/length_;
         key[i] = s + ((s % 2) ? 1 - xi : xi)*0.999;
     }
     key.sort();
     const labelList& order = key.indices();
 
+    const boundBox& bb = mesh.bounds();
     const meshSearch search(mesh);
     label seedCell = -1;
     label nFound = 0;
 
     for (const label i : order)
     {
-        const point& x = positions[i];
+        const point& x = positions_[i];
         if (!bb.contains(x))
         {
             continue;
@@ -202,20 +250,7 @@ void Foam::CloudBlockInjection<CloudType>::inject()
         seedCell = celli;
         ++nFound;
 
-        const vector U =
-            gasVelocity_ ? cloud.gas().cellState(celli).U : U0_;
-
-        const particleShape shape(shapes[i], halfAxes[i], shapes_.cut());
-
-        cloud.addParcel
-        (
-            new typename CloudType::parcelType
-            (
-                mesh, x, celli, U, omega0_, orientations[i], halfAxes[i],
-                density_, shape.volumeEquivalentRadius(), nParticle,
-                shapes[i]
-            )
-        );
+        addCandidate(i, x, celli);
     }
 
     locateTime_ = clock.elapsedTime();
@@ -230,20 +265,23 @@ void Foam::CloudBlockInjection<CloudType>::inject()
     }
 
     injected_ = true;
-    dictionary& st = cloud.state();
-    if (!st.found("injection"))
-    {
-        st.add("injection", dictionary());
-    }
-    st.subDict("injection").set("injected", true);
-    st.subDict("injection").set("nParticle", nParticle);
+    dictionary st;
+    st.add("injected", true);
+    st.add("nParticle", nParticle_);
+    setState("injection", st);
 
     Info<< "cloudBlock: " << nFoundTotal << " of " << nParcels_
         << " parcels injected at t = " << runTime.timeName()
-        << ", " << nParticle << " particles per parcel, located in "
+        << ", " << nParticle_ << " particles per parcel, located in "
         << returnReduce(locateTime_, maxOp<scalar>()) << " s ("
         << 1e6*returnReduce(locateTime_, maxOp<scalar>())/max(nParcels_, 1)
         << " us per parcel)" << endl;
+
+    // The candidates are not needed any more
+    positions_.clear();
+    halfAxes_.clear();
+    orientations_.clear();
+    shapeTypes_.clear();
 }
 
 

@@ -79,7 +79,9 @@ class CloudBlockInjection
 :
     public InjectionModel<CloudType>
 {
-    // Private Data
+protected:
+
+    // Protected Data
 
         scalar SOI_;
         vector origin_;
@@ -98,11 +100,27 @@ class CloudBlockInjection
         //- Injected already (from the cloud's state at a restart)
         bool injected_;
 
-        //- Time taken to locate the parcels [s], parcels located
+        //- Time taken to locate the parcels [s]
         scalar locateTime_;
 
+        // The candidate parcels (the same on every rank)
+        List<point> positions_;
+        List<vector> halfAxes_;
+        List<quaternion> orientations_;
+        labelList shapeTypes_;
+        scalar nParticle_;
 
-    // Private Member Functions
+
+    // Protected Member Functions
+
+        //- Draw the candidates, each from its own random stream (seed, i)
+        void generate();
+
+        //- Add candidate i at position x in cell celli
+        void addCandidate(const label i, const point& x, const label celli);
+
+        //- Record the injection state in the cloud's state dictionary
+        void setState(const word& key, const dictionary& value);
 
         //- Read a scalar entry in (lo, hi); FatalIOError naming it
         scalar readInRange

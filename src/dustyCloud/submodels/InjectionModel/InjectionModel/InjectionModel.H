@@ -114,6 +114,11 @@ public:
 
         //- True when no more parcels will come (on this rank)
         virtual bool finished() const = 0;
+
+        //- Put the model's restart state into the cloud's state dictionary
+        //  (called before the cloud writes it)
+        virtual void write() const
+        {}
 };
 
 
