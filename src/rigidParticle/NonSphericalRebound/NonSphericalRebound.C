@@ -117,7 +117,11 @@ inline void advance
     const vector& L = s.Lb;
     const scalar tolSqr = sqr(flightTolerance)*magSqr(L);
 
-    vector Lmid(L + (0.5*dt)*(L ^ cmul(invJm, L)));
+    // Second-order Taylor predictor of L_mid = L(t + dt/2)
+    const vector Omega(cmul(invJm, L));
+    const vector dLdt(L ^ Omega);
+    const vector d2Ldt2((dLdt ^ Omega) + (L ^ cmul(invJm, dLdt)));
+    vector Lmid(L + (0.5*dt)*dLdt + (0.125*dt*dt)*d2Ldt2);
     for (label iter = 0; iter < 50; ++iter)
     {
         const vector Lnext(L + (0.5*dt)*(Lmid ^ cmul(invJm, Lmid)));
@@ -135,8 +139,9 @@ inline void advance
     const quaternion c(norm, norm*halfRotation);
 
     s.Lb = invRotate(c, L);
+    // Products of unit quaternions stay unit to round-off; rebound()
+    // normalises once at the end
     s.q = s.q*c;
-    s.q.normalize();
     s.nb = invRotate(s.q, n);
 
     const scalar Vn = n & V;
@@ -245,12 +250,12 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
     ),
     minStepFraction_
     (
-        readChecked(dict, "minStepFraction", 0.02, 0, 0.5, false,
+        readChecked(dict, "minStepFraction", 0.1, 0, 0.5, false,
             "0 < minStepFraction <= 0.5")
     ),
     contactTolerance_
     (
-        readChecked(dict, "contactTolerance", 1e-9, 0, 1e-3, false,
+        readChecked(dict, "contactTolerance", 1e-7, 0, 1e-3, false,
             "0 < contactTolerance <= 1e-3")
     )
 {}
@@ -363,23 +368,40 @@ bool Foam::NonSphericalRebound::contact
             return (dvc - Knt1*T1 - Knt2*T2)/Knn;
         };
 
-        // Successive substitution from the frictionless value
+        // Successive substitution s <- G(s) from the frictionless value,
+        // accelerated by the secant method on G(s) - s (the same fixed
+        // point; superlinear instead of linear convergence)
         scalar s = dvc/Knn;
         converged = false;
-        for (label iter = 1; iter <= maxIterations_; ++iter)
         {
-            nIterations = iter;
-            if (!tangential(s))
+            scalar sPrev = s, gPrev = 0;
+            bool havePrev = false;
+            for (label iter = 1; iter <= maxIterations_; ++iter)
             {
-                break;
-            }
-            const scalar sNew = normal();
-            const scalar change = mag(sNew - s);
-            s = sNew;
-            if (change <= tolerance_*mag(s))
-            {
-                converged = true;
-                break;
+                nIterations = iter;
+                if (!tangential(s))
+                {
+                    break;
+                }
+                const scalar g = normal() - s;      // G(s) - s
+                if (mag(g) <= tolerance_*mag(s))
+                {
+                    converged = true;
+                    break;
+                }
+                scalar sNext = s + g;               // plain substitution
+                if (havePrev && g != gPrev)
+                {
+                    const scalar secant = s - g*(s - sPrev)/(g - gPrev);
+                    if (secant > 0)
+                    {
+                        sNext = secant;
+                    }
+                }
+                sPrev = s;
+                gPrev = g;
+                havePrev = true;
+                s = sNext;
             }
         }
 
@@ -543,12 +565,16 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         // Step: no longer than the lowest point needs to reach the wall
         // (conservative advancement), within [dtMin, dtMax]
-        const scalar approachBound = max(-Vn, 0) + omegaMax*Rb;
+        // (the rate bound: |Omega| now with a 20% margin for its change
+        // over the step, at most |L|/J_min, times the bounding radius)
+        const scalar omegaBound =
+            min(omegaMax, 1.2*mag(cmul(invJm, s.Lb)));
+        const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
         const scalar dtMin = minStepFraction_*Rb/approachBound;
         scalar dt = max(max(gap, 0)/approachBound, dtMin);
-        if (omegaMax > 0)
+        if (omegaBound > 0)
         {
-            dt = min(dt, maxStepAngle_/omegaMax);
+            dt = min(dt, maxStepAngle_/omegaBound);
         }
 
         const flightState s0(s);
@@ -561,17 +587,29 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         const scalar gapNew = s.z - shape.supportDistance(-s.nb);
         if (gapNew < floor - eps)
         {
-            // Regula falsi (Illinois) on the step length
+            // Newton on the step length (the gap's rate is the lowest
+            // point's normal velocity), safeguarded by the bracket [lo, hi]
+            // with a bisection where Newton leaves it
             const scalar target = floor - 0.75*eps;
             scalar lo = 0, hi = dt;
-            scalar fLo = gap - target, fHi = gapNew - target;
-            label side = 0;
+            scalar tau = dt;
+            scalar f = gapNew - target;
             for (label iter = 0; iter < 100; ++iter)
             {
-                const scalar tau = (lo*fHi - hi*fLo)/(fHi - fLo);
+                const vector Omega(cmul(invJm, s.Lb));
+                const vector x(shape.supportPoint(-s.nb));
+                const scalar rate = Vn + (x & (s.nb ^ Omega));
+
+                scalar next = (rate < 0) ? tau - f/rate : -1;
+                if (!(next > lo && next < hi))
+                {
+                    next = 0.5*(lo + hi);
+                }
+                tau = next;
                 s = s0;
                 advance(s, tau, invJm, n, V);
-                const scalar f = s.z - shape.supportDistance(-s.nb) - target;
+                ++result.nRootSteps;
+                f = s.z - shape.supportDistance(-s.nb) - target;
                 if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
                 {
                     break;
@@ -579,16 +617,10 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 if (f > 0)
                 {
                     lo = tau;
-                    fLo = f;
-                    if (side == 1) fHi *= 0.5;
-                    side = 1;
                 }
                 else
                 {
                     hi = tau;
-                    fHi = f;
-                    if (side == -1) fLo *= 0.5;
-                    side = -1;
                 }
             }
         }
@@ -596,7 +628,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
     U = V;
     omega = rotate(s.q, cmul(invJm, s.Lb));
-    orientation = s.q;
+    orientation = s.q.normalized();
 
     result.kineticEnergyAfter = mass*specificKineticEnergy(V, s.Lb, invJm);
     result.duration = s.t;

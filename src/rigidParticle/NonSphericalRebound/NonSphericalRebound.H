@@ -105,8 +105,8 @@ Usage
         maxContacts         100;        // per rebound, >= 1
         maxFlightSteps      100000;     // per rebound, >= 10
         maxStepAngle        0.25;       // rad per free-flight step, (0, 1]
-        minStepFraction     0.02;       // of the bounding radius, (0, 0.5]
-        contactTolerance    1e-9;       // of the bounding radius, (0, 1e-3]
+        minStepFraction     0.1;        // of the bounding radius, (0, 0.5]
+        contactTolerance    1e-7;       // of the bounding radius, (0, 1e-3]
     }
     \endverbatim
     All entries are optional (defaults shown; 'an' defaults to 1, 'Cf' to
@@ -162,6 +162,9 @@ struct reboundResult
 
     //- Number of free-flight steps taken
     label nFlightSteps = 0;
+
+    //- Number of extra steps taken to locate touches
+    label nRootSteps = 0;
 };
 
 
