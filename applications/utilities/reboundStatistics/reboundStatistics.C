@@ -308,6 +308,15 @@ int main(int argc, char *argv[])
     argList::addOption("omega", "vector", "-single: angular velocity");
     argList::addOption("normal", "vector", "-single: wall normal");
 
+    // -single prints nothing but its JSON line
+    for (int argi = 1; argi < argc; ++argi)
+    {
+        if (std::string(argv[argi]) == "-single")
+        {
+            argList::noBanner();
+        }
+    }
+
     argList args(argc, argv);
 
     const fileName dictPath
