@@ -110,7 +110,10 @@ Foam::frozenGas::frozenGas(const fvMesh& mesh, const dictionary& dict)
     mesh_(mesh),
     gasTime_
     (
-        dict.getOrDefault<word>("gasTime", mesh.time().timeName(mesh.time().startTime().value()))
+        mesh.time().timeName
+        (
+            dict.getOrDefault<scalar>("gasTime", mesh.time().startTime().value())
+        )
     ),
     gamma_(1.4),
     R_(287),

@@ -19,6 +19,7 @@ Description
 
 #include "NoInjection.H"
 #include "CloudBlockInjection.H"
+#include "PatchInflowInjection.H"
 
 #include "NoWallInteraction.H"
 #include "StickWall.H"
@@ -38,6 +39,7 @@ namespace Foam
     makeInjectionModel(CloudType);
     makeInjectionModelType(NoInjection, CloudType);
     makeInjectionModelType(CloudBlockInjection, CloudType);
+    makeInjectionModelType(PatchInflowInjection, CloudType);
 
     makeWallInteractionModel(CloudType);
     makeWallInteractionModelType(NoWallInteraction, CloudType);

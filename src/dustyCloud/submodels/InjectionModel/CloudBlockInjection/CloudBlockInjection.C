@@ -48,7 +48,19 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     CloudType& cloud
 )
 :
-    InjectionModel<CloudType>(dict, cloud, typeName),
+    CloudBlockInjection<CloudType>(dict, cloud, typeName)
+{}
+
+
+template<class CloudType>
+Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
+(
+    const dictionary& dict,
+    CloudType& cloud,
+    const word& type
+)
+:
+    InjectionModel<CloudType>(dict, cloud, type),
     SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
     origin_(this->coeffDict().template get<vector>("origin")),
     length_(readInRange("length", 0, GREAT)),

@@ -140,6 +140,14 @@ public:
     //- Construct from the cloud's properties and the cloud
     CloudBlockInjection(const dictionary& dict, CloudType& cloud);
 
+    //- Construct for a derived model of the given type (its <type>Coeffs)
+    CloudBlockInjection
+    (
+        const dictionary& dict,
+        CloudType& cloud,
+        const word& type
+    );
+
     //- Destructor
     virtual ~CloudBlockInjection() = default;
 

@@ -1,0 +1,308 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+\*---------------------------------------------------------------------------*/
+
+#include "PatchInflowInjection.H"
+#include "meshSearch.H"
+#include "clockTime.H"
+#include "SortableList.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::PatchInflowInjection<CloudType>::PatchInflowInjection
+(
+    const dictionary& dict,
+    CloudType& cloud
+)
+:
+    CloudBlockInjection<CloudType>(dict, cloud, typeName),
+    streamVelocity_(Zero),
+    done_(),
+    pending_(),
+    nLost_(0),
+    generated_(false)
+{
+    const dictionary& coeffs = this->coeffDict();
+    const fvMesh& mesh = cloud.mesh();
+
+    if (coeffs.found("streamVelocity"))
+    {
+        streamVelocity_ = coeffs.get<vector>("streamVelocity");
+    }
+    else
+    {
+        const word name(coeffs.get<word>("inflowPatch"));
+        const label patchi = mesh.boundaryMesh().findPatchID(name);
+        if (patchi < 0)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "inflowPatch " << name << " is not a patch of the mesh;"
+                << " patches are " << mesh.boundaryMesh().names()
+                << exit(FatalIOError);
+        }
+        const fvPatchVectorField& Up = cloud.gas().U().boundaryField()[patchi];
+        const scalarField& magSf = mesh.boundary()[patchi].magSf();
+        streamVelocity_ =
+            gSum(Up*magSf)/max(gSum(magSf), VSMALL);
+    }
+
+    if (mag(streamVelocity_) < SMALL)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "the stream velocity " << streamVelocity_
+            << " would never bring the cloud in" << exit(FatalIOError);
+    }
+
+    // At a restart the injection state says which candidates are in
+    this->injected_ = false;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::readDone()
+{
+    const dictionary& st =
+        this->owner().state().subOrEmptyDict("injection");
+    done_.resize(this->nParcels_);
+    done_.reset();
+    nLost_ = st.getOrDefault<label>("lost", 0);
+    if (st.found("doneRuns"))
+    {
+        const labelList runs(st.get<labelList>("doneRuns"));
+        for (label r = 0; r + 1 < runs.size(); r += 2)
+        {
+            for (label i = runs[r]; i < runs[r] + runs[r + 1]; ++i)
+            {
+                done_.set(i);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::inject()
+{
+    CloudType& cloud = this->owner();
+    const fvMesh& mesh = cloud.mesh();
+    const Time& runTime = mesh.time();
+
+    // Time at the start of this step
+    const scalar t0 = runTime.value() - runTime.deltaTValue();
+    if (t0 + 0.5*runTime.deltaTValue() < this->SOI_)
+    {
+        return;
+    }
+
+    if (!generated_)
+    {
+        this->generate();
+        readDone();
+
+        // Entering order: furthest downstream first
+        const vector e(normalised(streamVelocity_));
+        SortableList<scalar> key(this->nParcels_);
+        forAll(key, i)
+        {
+            key[i] = -(this->positions_[i] & e);
+        }
+        key.sort();
+        DynamicList<label> pending(this->nParcels_);
+        for (const label i : key.indices())
+        {
+            if (!done_.test(i))
+            {
+                pending.append(i);
+            }
+        }
+        pending_.transfer(pending);
+        generated_ = true;
+    }
+
+    if (pending_.empty())
+    {
+        this->injected_ = true;
+        return;
+    }
+
+    const clockTime clock;
+
+    // Global bounds: along the stream direction, where the mesh starts/ends
+    const boundBox globalBb(mesh.points(), true);
+    const boundBox& localBb = mesh.bounds();
+    const vector e(normalised(streamVelocity_));
+    scalar sMin = GREAT, sMax = -GREAT;
+    const tmp<pointField> corners(globalBb.points());
+    for (const point& c : corners())
+    {
+        sMin = min(sMin, c & e);
+        sMax = max(sMax, c & e);
+    }
+
+    const scalar dt = t0 - this->SOI_;
+    const vector shift(streamVelocity_*dt);
+
+    const meshSearch search(mesh);
+    label seedCell = -1;
+
+    DynamicList<label> found;
+    DynamicList<label> stillPending(pending_.size());
+
+    label i0 = 0;
+    for (; i0 < pending_.size(); ++i0)
+    {
+        const label i = pending_[i0];
+        const point x(this->positions_[i] + shift);
+        const scalar s = x & e;
+        if (s < sMin)
+        {
+            // This and all the following ones are still upstream
+            break;
+        }
+        if (s > sMax)
+        {
+            // Passed the whole mesh: decided globally below
+            found.append(-1 - i);
+            continue;
+        }
+
+        label celli = -1;
+        if (localBb.contains(x))
+        {
+            if (seedCell >= 0)
+            {
+                celli = search.findCell(x, seedCell);
+            }
+            if (celli < 0)
+            {
+                celli = search.findCell(x, -1, true);
+            }
+        }
+        if (celli >= 0)
+        {
+            seedCell = celli;
+            this->addCandidate(i, x, celli);
+            found.append(i);
+        }
+        else
+        {
+            stillPending.append(i);
+        }
+    }
+
+    // All ranks learn what was found anywhere
+    List<labelList> allFound(Pstream::nProcs());
+    allFound[Pstream::myProcNo()] = found;
+    Pstream::gatherList(allFound);
+    Pstream::scatterList(allFound);
+
+    bitSet foundHere(this->nParcels_);
+    bitSet passed(this->nParcels_);
+    for (const labelList& l : allFound)
+    {
+        for (const label k : l)
+        {
+            if (k >= 0)
+            {
+                foundHere.set(k);
+            }
+            else
+            {
+                passed.set(-1 - k);
+            }
+        }
+    }
+
+    DynamicList<label> newPending(pending_.size());
+    for (const label i : stillPending)
+    {
+        if (!foundHere.test(i))
+        {
+            newPending.append(i);
+        }
+    }
+    for (label k = 0; k < passed.size(); ++k)
+    {
+        if (passed.test(k) && !foundHere.test(k) && !done_.test(k))
+        {
+            done_.set(k);
+            ++nLost_;
+            if (Pstream::master())
+            {
+                cloud.recordLostInjection(this->positions_[k] + shift);
+            }
+        }
+    }
+    for (label k = 0; k < foundHere.size(); ++k)
+    {
+        if (foundHere.test(k))
+        {
+            done_.set(k);
+        }
+    }
+    for (label k = i0; k < pending_.size(); ++k)
+    {
+        newPending.append(pending_[k]);
+    }
+    pending_.transfer(newPending);
+
+    this->locateTime_ += clock.elapsedTime();
+    this->injected_ = pending_.empty();
+}
+
+
+template<class CloudType>
+bool Foam::PatchInflowInjection<CloudType>::finished() const
+{
+    return generated_ && pending_.empty();
+}
+
+
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::write() const
+{
+    if (!generated_)
+    {
+        return;
+    }
+
+    DynamicList<label> runs;
+    label k = 0;
+    while (k < done_.size())
+    {
+        if (done_.test(k))
+        {
+            const label start = k;
+            while (k < done_.size() && done_.test(k)) ++k;
+            runs.append(start);
+            runs.append(k - start);
+        }
+        else
+        {
+            ++k;
+        }
+    }
+
+    dictionary st;
+    st.add("doneRuns", runs);
+    st.add("lost", nLost_);
+    st.add("nParticle", this->nParticle_);
+    const_cast<PatchInflowInjection<CloudType>&>(*this).setState
+    (
+        "injection", st
+    );
+}
+
+
+// ************************************************************************* //
