@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Rebound throughput and statistical error of reboundStatistics (issue 4, section 6).
+
+1. Throughput: the paper's validation mixture (four shapes in equal parts, b/a
+   and c/b ~ N(0.8, 0.04) in [0.5, 1]) at |V_p^-| = 100 m/s and the impact
+   angles of ``--angles``, on 1 and 2 worker threads: rebounds per second of
+   wall time and CPU time per rebound (user time of the run over its rebounds;
+   on a shared machine the wall rate is the lower bound, the CPU time the cost).
+   From these, the time for 10^8 rebounds per angle on two cores.
+2. Statistical error against N (trials per shape, so the mixture has 4N): the
+   L1 distance sum_i |F_N - F_4N| dalpha2 between the mixture's F(alpha2) at N
+   and at 4N (independent seeds), and the standard errors of the mixture's mean
+   V, v, u at N, at alpha1 = ``--error-angle``.
+
+Usage::
+
+    benchmarks/rebound/benchmark.py [--trials 2500000] [--angles 45 90]
+                                    [--error-angle 90] [--quick]
+
+Prints Markdown tables (for benchmarks/README.md, section "Rebound").
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import re
+import resource
+import shutil
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from dustyfoam import rebound
+
+ROOT = Path(__file__).resolve().parents[2]
+CASE = ROOT / "tutorials" / "reboundStatistics"
+
+
+def make_case(work: Path, entries: dict[str, str]) -> Path:
+    case = work / "case"
+    if case.exists():
+        shutil.rmtree(case)
+    shutil.copytree(CASE / "system", case / "system")
+    for entry, value in {"indicatrix3D": "false", **entries}.items():
+        subprocess.run(
+            ["foamDictionary", "-entry", entry, "-set", value, "system/reboundStatisticsDict"],
+            cwd=case, env={**os.environ, "PWD": str(case)}, check=True, capture_output=True,
+        )
+    return case
+
+
+def run(case: Path, *args: str) -> tuple[float, float, float]:
+    """(rebounds, wall seconds of the Monte Carlo loop, CPU seconds of the run)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    proc = subprocess.run(
+        ["reboundStatistics", *args], cwd=case, env={**os.environ, "PWD": str(case)},
+        check=True, capture_output=True, text=True,
+    )
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    m = re.search(r"Rebounds: (\S+) in (\S+) s", proc.stdout)
+    assert m, proc.stdout
+    return float(m.group(1)), float(m.group(2)), after.ru_utime - before.ru_utime
+
+
+def throughput(work: Path, trials: int, angles: list[float]) -> list[str]:
+    lines = [
+        "| alpha1 [deg] | threads | rebounds | wall [s] | rebounds/s (wall) | CPU us/rebound | 10^8 on 2 cores (CPU-bound) [s] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    print("\n".join(lines), flush=True)
+    for a in angles:
+        case = make_case(work, {"alpha1": f"({a:g})"})
+        for threads in (1, 2):
+            n, wall, cpu = run(case, "-nTrials", str(trials), "-threads", str(threads))
+            us = cpu / n * 1e6
+            lines.append(
+                f"| {a:g} | {threads} | {n:.3g} | {wall:.2f} | {n / wall:.3g} | {us:.2f} | {1e8 * us * 1e-6 / 2:.0f} |"
+            )
+            print(lines[-1], flush=True)
+    return lines
+
+
+def errors(work: Path, alpha1: float, sizes: list[int]) -> list[str]:
+    lines = [
+        f"| N per shape (mixture 4N) | L1(F_N, F_4N) | se mean V | se mean v | se mean u | (alpha1 = {alpha1:g} deg) |",
+        "|---|---|---|---|---|---|",
+    ]
+    print("\n".join(lines), flush=True)
+    case = make_case(work, {"alpha1": f"({alpha1:g})"})
+    results: dict[int, tuple[np.ndarray, rebound.SummaryRow]] = {}
+    for k, n in enumerate(sorted(set(sizes) | {4 * s for s in sizes})):
+        run(case, "-nTrials", str(n), "-seed", str(1000 + k), "-threads", "2")
+        out = case / "postProcessing" / "reboundStatistics"
+        a2, F = rebound.read_indicatrix2d(out, alpha1)["mixture"]
+        results[n] = (F, rebound.row(rebound.read_summary(out), alpha1, "mixture"))
+    d = np.radians(1.0)
+    for n in sizes:
+        F, r = results[n]
+        F4, _ = results[4 * n]
+        l1 = float(np.sum(np.abs(F - F4)) * d)
+        lines.append(
+            f"| {n:.3g} | {l1:.2e} | {r.extra['se_V']:.1e} | {r.extra['se_v']:.1e} | {r.extra['se_u']:.1e} | |"
+        )
+        print(lines[-1], flush=True)
+    return lines
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--trials", type=int, default=2_500_000, help="trials per shape for the throughput")
+    parser.add_argument("--angles", type=float, nargs="+", default=[45.0, 90.0])
+    parser.add_argument("--error-angle", type=float, default=90.0)
+    parser.add_argument("--quick", action="store_true", help="small sizes (a smoke test)")
+    args = parser.parse_args()
+
+    trials = 20_000 if args.quick else args.trials
+    sizes = [2_500, 10_000] if args.quick else [10_000, 40_000, 160_000, 640_000]
+    print(f"# reboundStatistics benchmark, {datetime.date.today()}, {os.cpu_count()} cores, "
+          f"load average {os.getloadavg()[0]:.2f}\n", flush=True)
+    start = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        throughput(Path(tmp), trials, args.angles)
+        print()
+        errors(Path(tmp), args.error_angle, sizes)
+    print(f"\n(total {time.perf_counter() - start:.0f} s, load average now {os.getloadavg()[0]:.2f})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
