@@ -19,6 +19,7 @@ Description
 
 #include "NoInjection.H"
 #include "CloudBlockInjection.H"
+#include "MaxwellianBoxInjection.H"
 #include "PatchInflowInjection.H"
 
 #include "NoWallInteraction.H"
@@ -29,6 +30,7 @@ Description
 #include "NonSphericalReboundWall.H"
 
 #include "NoCollision.H"
+#include "DSMCCollision.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -39,6 +41,7 @@ namespace Foam
     makeInjectionModel(CloudType);
     makeInjectionModelType(NoInjection, CloudType);
     makeInjectionModelType(CloudBlockInjection, CloudType);
+    makeInjectionModelType(MaxwellianBoxInjection, CloudType);
     makeInjectionModelType(PatchInflowInjection, CloudType);
 
     makeWallInteractionModel(CloudType);
@@ -51,6 +54,7 @@ namespace Foam
 
     makeCollisionModel(CloudType);
     makeCollisionModelType(NoCollision, CloudType);
+    makeCollisionModelType(DSMCCollision, CloudType);
 }
 
 

@@ -1,0 +1,294 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+Class
+    Foam::DSMCCollision
+
+Description
+    Particle-particle collisions of the "collisional gas" of particles
+    (sect. 5 of Tsirkunov, Romanyuk & Panfilov, ICAS) by Direct Simulation
+    Monte Carlo: Bird's no-time-counter (NTC) scheme (G.A. Bird, Molecular
+    Gas Dynamics and the Direct Simulation of Gas Flows, 1994, sect. 11.1)
+    in every cell, with the binary collision of rough inelastic hard
+    spheres of eqs. (13)-(15) (roughSphereCollision, libparticleCollision).
+    Every particle is a hard sphere of its volume-equivalent radius rEq
+    (DESIGN.md sect. 3), mass m = rho 4/3 pi rEq^3 and I = 2/5 m rEq^2.
+
+    Sign convention: eq. (15) as printed, U_t+ = a_pt U_t-; the
+    kinetic-theory literature's tangential restitution is beta = -a_pt
+    (a_pt = 1: smooth, a_pt = -1: perfectly rough), e_n = a_pn.
+
+    NTC with parcel weights.  A cell of volume V (mesh.V(); a cell of a 2D
+    mesh is the one-cell-thick column, V = area x thickness, consistent with
+    the number density n = sum(w)/V of the weights w = nParticle) holding
+    N parcels of weights w_k draws
+
+    \f[
+        N_{cand} = \frac{1}{2} N (N - 1) \, w_{max} (\sigma g)_{max}
+                   \frac{\Delta t}{V}
+    \f]
+
+    candidate pairs (i, j) uniformly among the distinct pairs (the fraction
+    rounded stochastically, so no remainder is carried), with
+    sigma = pi (r_i + r_j)^2, g = |v_j - v_i| and w_max the cell's largest
+    weight.  A candidate is accepted with probability
+
+    \f[
+        P = \frac{\sigma g}{(\sigma g)_{max}}
+            \frac{\max(w_i, w_j)}{w_{max}}
+    \f]
+
+    and the contact normal is drawn for a hard-sphere collision
+    (roughSphereCollision::sampleContactNormal).  On acceptance parcel i is
+    updated with probability w_j/max(w_i, w_j) and parcel j with
+    w_i/max(w_i, w_j): the lighter parcel always, the heavier one sometimes
+    (Bird's scheme for weighted particles).  Each real particle of i thus
+    collides with the real particles of j at the rate w_j sigma g/V of the
+    real gas.
+
+    What is conserved: with equal weights in a cell (the usual case: one
+    weight per injection) both parcels are updated and linear momentum
+    sum(w m v) and angular momentum are conserved to round-off, energy
+    exactly for elastic collisions (a_pn = 1, |a_pt| = 1).  With unequal
+    weights they are conserved in expectation only: with the impulse P on
+    j, the lighter parcel (weight w_s) changes sum(w m v) by w_s P and the
+    heavier one (w_l) by -w_l P with probability w_s/w_l, so the expected
+    change is zero and the total momentum does a zero-mean random walk.
+
+    (sigma g)_max of a cell is adaptive (Bird): raised to sigma g whenever a
+    candidate exceeds it; set, when unset and every resetInterval steps, to
+    the cell's strict bound pi (2 r_max)^2 2 max_k |v_k - <v>| (every pair's
+    sigma g is below it).  It is written as the field dsmcSigmaGMax at write
+    times and read back at a restart.
+
+    Random numbers: a counter-based hash (splitmix64) of (seed, time index,
+    cell, draw number), no generator state: a run is reproducible, and a
+    restart continues the uninterrupted run's random sequence exactly (the
+    same parcels in the same order; bitwise with writeFormat binary).
+    Decomposed runs use the local cell labels: statistically, not bitwise,
+    the serial run.  Collisions are cell-local, so they work decomposed.
+
+    Cost: one counting sort of the parcels by cell per step into packed
+    arrays (v, Omega, r, m, w), the cells' collisions on those, and the
+    changed velocities written back; no per-cell lists.
+
+    Output at write times (volScalarFields, averages since the last write):
+      - dsmcCollisions: accepted collisions per cell per step;
+      - dsmcCollisionFrequency: collisions per real particle per second,
+        nu = sum(w of the updated parcels)/sum(w dt), which equals
+        n pi d^2 <g> = 4 n d^2 sqrt(pi T_tr/m) in a dilute Maxwellian gas
+        (T_tr = m <|v - w|^2>/3 in joules per particle);
+      - dsmcSigmaGMax: the majorant (restart state).
+
+    Optionally (writeGranularTemperature) every temperatureInterval steps
+    one row of postProcessing/granularTemperature.csv
+
+        t,T_tr,T_rot,collisions
+
+    with T_tr = sum(w m |v - <v>|^2)/(3 sum w) (<v> mass-weighted mean),
+    T_rot = sum(w I |Omega|^2)/(3 sum w) [J per particle], and collisions
+    the mean number of collisions per real particle since the start; and
+    postProcessing/cloudMomentum.csv: t,Px,Py,Pz,Lx,Ly,Lz,E (sum of w m v,
+    of the spins' w I Omega, and the kinetic energy, all real particles).
+    A fresh run (time index 1) first writes the state before its first
+    collisions.
+
+Usage
+    \verbatim
+    collisionModel  dsmc;
+
+    dsmcCoeffs
+    {
+        apn             0.5;    // normal restitution a_pn, [0, 1]
+        apt             0.9;    // tangential restitution a_pt, [-1, 1]
+        seed            1;      // random stream, >= 0
+        resetInterval   10;     // steps between strict (sigma g)_max
+                                // bounds; 0: only when unset
+        writeGranularTemperature false;
+        temperatureInterval 1;  // steps between csv rows
+    }
+    \endverbatim
+
+    \table
+        Property        | Description                        | Required | Default
+        apn             | normal restitution, [0, 1]         | no  | 0.5
+        apt             | tangential restitution, [-1, 1]    | no  | 0.9
+        seed            | random stream, >= 0                | no  | 1
+        resetInterval   | steps between strict bounds, >= 0  | no  | 10
+        writeGranularTemperature | csv of T_tr, T_rot        | no  | false
+        temperatureInterval | steps between rows, >= 1       | no  | 1
+    \endtable
+
+SourceFiles
+    DSMCCollision.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef DSMCCollision_H
+#define DSMCCollision_H
+
+#include "CollisionModel.H"
+#include "roughSphereCollision.H"
+#include "scalarField.H"
+#include "vectorField.H"
+#include <cstdint>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class DSMCCollision Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class DSMCCollision
+:
+    public CollisionModel<CloudType>
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+
+
+    //- Counter-based random numbers: splitmix64 of a key and a counter
+    class counterRandom
+    {
+        uint64_t key_;
+        uint64_t count_;
+
+    public:
+
+        static inline uint64_t mix(uint64_t z)
+        {
+            z += 0x9E3779B97F4A7C15ull;
+            z = (z ^ (z >> 30))*0xBF58476D1CE4E5B9ull;
+            z = (z ^ (z >> 27))*0x94D049BB133111EBull;
+            return z ^ (z >> 31);
+        }
+
+        //- The stream of (seed, time index, cell)
+        counterRandom(uint64_t seed, uint64_t timeIndex, uint64_t celli)
+        :
+            key_(mix(mix(mix(seed) ^ timeIndex) ^ celli)),
+            count_(0)
+        {}
+
+        //- Uniform in [0, 1)
+        inline scalar sample01()
+        {
+            return scalar(mix(key_ + (count_++)*0xD1B54A32D192ED03ull) >> 11)
+               *(1.0/9007199254740992.0);
+        }
+    };
+
+
+private:
+
+    // Private Data
+
+        //- The binary collision of eqs. (13)-(15)
+        roughSphereCollision kernel_;
+
+        uint64_t seed_;
+
+        label resetInterval_;
+
+        bool writeTemperature_;
+
+        label temperatureInterval_;
+
+        //- Majorant (sigma g)_max per cell [m^3/s]
+        scalarField sigmaGMax_;
+
+        // Averages since the last write
+        scalarField nCollAccum_;
+        scalarField realCollAccum_;
+        scalarField weightTimeAccum_;
+        label nStepsAccum_;
+
+        //- Real particle-collisions of this rank since the last csv row
+        scalar realCollSinceRow_;
+
+        //- Mean collisions per real particle since the start (global)
+        scalar collisionsPerParticle_;
+
+        // Work arrays of the sorted parcels (capacity kept between steps)
+        labelList cellStart_;
+        labelList cursor_;
+        List<parcelType*> parcels_;
+        List<vector> v_;
+        List<vector> omega_;
+        List<scalar> r_;
+        List<scalar> m_;
+        List<scalar> w_;
+        List<char> touched_;
+
+        // Cost accounting
+        scalar collideTime_;
+        scalar parcelSteps_;
+        scalar nCollisionsTotal_;
+        label nSteps_;
+
+
+    // Private Member Functions
+
+        //- Grow the work arrays to hold n parcels
+        void reserve(const label n);
+
+        //- Append the global granular temperatures etc. to the csv files
+        void writeTemperatures(const scalar t, const bool before);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("dsmc");
+
+
+    // Constructors
+
+        DSMCCollision(const dictionary& dict, CloudType& cloud);
+
+
+    //- Destructor: reports the cost per parcel-step
+    virtual ~DSMCCollision();
+
+
+    // Member Functions
+
+        //- The binary collision kernel
+        const roughSphereCollision& kernel() const { return kernel_; }
+
+        //- Collide the parcels of the current time step
+        virtual void collide();
+
+        //- Write the fields and put the state in the cloud's state
+        virtual void write() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "DSMCCollision.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

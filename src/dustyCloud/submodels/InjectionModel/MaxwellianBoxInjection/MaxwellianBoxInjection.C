@@ -1,0 +1,283 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+\*---------------------------------------------------------------------------*/
+
+#include "MaxwellianBoxInjection.H"
+#include "particleShape.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::scalar Foam::MaxwellianBoxInjection<CloudType>::readInRange
+(
+    const word& key,
+    const scalar lo,
+    const scalar hi,
+    const bool closedLo,
+    const scalar deflt
+) const
+{
+    const dictionary& coeffs = this->coeffDict();
+    if (deflt == -VGREAT && !coeffs.found(key))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry " << key << " missing" << exit(FatalIOError);
+    }
+    const scalar v =
+        deflt == -VGREAT
+      ? coeffs.template get<scalar>(key)
+      : coeffs.template getOrDefault<scalar>(key, deflt);
+    if ((closedLo ? !(v >= lo) : !(v > lo)) || !(v < hi))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry " << key << " = " << v << " out of range "
+            << (closedLo ? "[" : "(") << lo << ", " << hi << ")"
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+
+template<class CloudType>
+void Foam::MaxwellianBoxInjection<CloudType>::addParcel
+(
+    const point& x,
+    const label celli,
+    const scalar w,
+    Random& rnd
+)
+{
+    CloudType& cloud = this->owner();
+    const scalar r = 0.5*d_;
+    const scalar m = density_*constant::mathematical::pi*4.0/3.0*r*r*r;
+    const scalar I = 0.4*m*r*r;
+    const scalar su = sqrt(Ttr_/m);
+    const scalar so = sqrt(Trot_/I);
+
+    vector U(U0_);
+    vector omega(Zero);
+    for (direction c = 0; c < vector::nComponents; ++c)
+    {
+        U[c] += su*rnd.GaussNormal<scalar>();
+    }
+    for (direction c = 0; c < vector::nComponents; ++c)
+    {
+        omega[c] = so*rnd.GaussNormal<scalar>();
+    }
+
+    cloud.addParcel
+    (
+        new typename CloudType::parcelType
+        (
+            cloud.mesh(), x, celli, U, omega, quaternion::I,
+            vector(r, r, r), density_, r, w,
+            static_cast<label>(particleShape::shapeType::sphere)
+        )
+    );
+}
+
+
+template<class CloudType>
+void Foam::MaxwellianBoxInjection<CloudType>::injectGlobal()
+{
+    const fvMesh& mesh = this->owner().mesh();
+
+    const boundBox bb(mesh.points(), true);
+    const boundBox localBb(mesh.points(), false);
+    const bool twoD = mesh.nSolutionD() == 2;
+    const scalar zMid = 0.5*(bb.min().z() + bb.max().z());
+    const scalar Vmesh = gSum(mesh.V());
+
+    // Weight factors first (the same on every rank): sum(w) = n V exactly
+    scalarField f(nParcels_, 1.0);
+    if (weightSpread_ > 0)
+    {
+        forAll(f, i)
+        {
+            Random rnd(label((seed_*2654435761u + i*40503u + 7u) % 2147483647u));
+            f[i] = 1 + weightSpread_*(2*rnd.sample01<scalar>() - 1);
+        }
+    }
+    const scalar w0 = numberDensity_*Vmesh/sum(f);
+
+    label nFound = 0;
+    for (label i = 0; i < nParcels_; ++i)
+    {
+        Random rnd(label((seed_*2654435761u + i*40503u) % 2147483647u));
+        point x
+        (
+            bb.min().x() + bb.span().x()*rnd.sample01<scalar>(),
+            bb.min().y() + bb.span().y()*rnd.sample01<scalar>(),
+            bb.min().z() + bb.span().z()*rnd.sample01<scalar>()
+        );
+        if (twoD)
+        {
+            x.z() = zMid;
+        }
+        if (!localBb.contains(x))
+        {
+            continue;
+        }
+        const label celli = mesh.findCell(x);
+        if (celli < 0)
+        {
+            continue;
+        }
+        ++nFound;
+        addParcel(x, celli, w0*f[i], rnd);
+    }
+
+    const label nFoundTotal = returnReduce(nFound, sumOp<label>());
+    if (nFoundTotal != nParcels_)
+    {
+        FatalErrorInFunction
+            << nFoundTotal << " of " << nParcels_ << " parcels inside the"
+            << " mesh: nParcels needs a box-shaped mesh (or use"
+            << " parcelsPerCell)" << exit(FatalError);
+    }
+
+    Info<< "maxwellianBox: " << nFoundTotal << " parcels, "
+        << w0 << " particles per parcel (mean), n = " << numberDensity_
+        << " 1/m^3 in V = " << Vmesh << " m^3" << endl;
+}
+
+
+template<class CloudType>
+void Foam::MaxwellianBoxInjection<CloudType>::injectPerCell()
+{
+    const fvMesh& mesh = this->owner().mesh();
+    const bool twoD = mesh.nSolutionD() == 2;
+    const label K = parcelsPerCell_;
+    scalarField f(K);
+
+    forAll(mesh.cells(), celli)
+    {
+        const boundBox cb(mesh.cells()[celli].points(mesh.faces(), mesh.points()), false);
+        Random rnd(label((seed_*2654435761u + celli*40503u) % 2147483647u));
+
+        for (label k = 0; k < K; ++k)
+        {
+            f[k] = 1 + weightSpread_*(2*rnd.sample01<scalar>() - 1);
+        }
+        const scalar w0 = numberDensity_*mesh.V()[celli]/sum(f);
+
+        for (label k = 0; k < K; ++k)
+        {
+            point x(mesh.C()[celli]);
+            for (label attempt = 0; attempt < 100; ++attempt)
+            {
+                const point y
+                (
+                    cb.min().x() + cb.span().x()*rnd.sample01<scalar>(),
+                    cb.min().y() + cb.span().y()*rnd.sample01<scalar>(),
+                    twoD
+                  ? mesh.C()[celli].z()
+                  : cb.min().z() + cb.span().z()*rnd.sample01<scalar>()
+                );
+                if (mesh.pointInCell(y, celli))
+                {
+                    x = y;
+                    break;
+                }
+            }
+            addParcel(x, celli, w0*f[k], rnd);
+        }
+    }
+
+    Info<< "maxwellianBox: " << returnReduce(mesh.nCells()*K, sumOp<label>())
+        << " parcels (" << K << " per cell)" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::MaxwellianBoxInjection<CloudType>::MaxwellianBoxInjection
+(
+    const dictionary& dict,
+    CloudType& cloud
+)
+:
+    InjectionModel<CloudType>(dict, cloud, typeName),
+    SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
+    numberDensity_(readInRange("numberDensity", 0, VGREAT, false)),
+    nParcels_(this->coeffDict().template getOrDefault<label>("nParcels", 0)),
+    parcelsPerCell_
+    (
+        this->coeffDict().template getOrDefault<label>("parcelsPerCell", 0)
+    ),
+    weightSpread_(readInRange("weightSpread", 0, 1, true, 0)),
+    density_(readInRange("density", 0, VGREAT, false)),
+    d_(readInRange("d", 0, VGREAT, false)),
+    U0_(this->coeffDict().template getOrDefault<vector>("U", Zero)),
+    Ttr_(readInRange("Ttr", 0, VGREAT, false)),
+    Trot_(readInRange("Trot", 0, VGREAT, true, 0)),
+    seed_(this->coeffDict().template getOrDefault<label>("seed", 1)),
+    injected_(false)
+{
+    const dictionary& coeffs = this->coeffDict();
+
+    if ((nParcels_ > 0) == (parcelsPerCell_ > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "give exactly one of the entries nParcels (>= 1) and"
+            << " parcelsPerCell (>= 1); read nParcels " << nParcels_
+            << ", parcelsPerCell " << parcelsPerCell_ << exit(FatalIOError);
+    }
+    if (nParcels_ < 0 || parcelsPerCell_ < 0)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entries nParcels, parcelsPerCell must be >= 1"
+            << exit(FatalIOError);
+    }
+    if (seed_ < 0)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry seed = " << seed_ << " out of range [0, "
+            << labelMax << "]" << exit(FatalIOError);
+    }
+
+    injected_ =
+        cloud.state().subOrEmptyDict("injection")
+       .template getOrDefault<bool>("injected", false);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::MaxwellianBoxInjection<CloudType>::inject()
+{
+    const Time& runTime = this->owner().mesh().time();
+
+    if (injected_ || runTime.value() + 0.5*runTime.deltaTValue() < SOI_)
+    {
+        return;
+    }
+
+    if (nParcels_ > 0)
+    {
+        injectGlobal();
+    }
+    else
+    {
+        injectPerCell();
+    }
+
+    injected_ = true;
+    dictionary st;
+    st.add("injected", true);
+    this->owner().state().set("injection", st);
+}
+
+
+// ************************************************************************* //
