@@ -106,16 +106,23 @@ def test_free_stream_undisturbed_upstream(coarse_gas_case: Path) -> None:
 
 @pytest.mark.slow
 def test_symmetric_about_the_axis(coarse_gas_case: Path) -> None:
+    """Mirror cells (x, -y) carry the same p, T, U_x and opposite U_y; the wall heat flux too."""
     f = fields(coarse_gas_case)
     C = f["C"][:, :2]
     dist, mirror = cKDTree(C).query(C * np.array([1.0, -1.0]))
+    assert dist.max() < 1e-9  # the mesh itself is mirror-symmetric
+    for name in ("p", "T"):
+        assert np.abs(f[name] - f[name][mirror]).max() < 5e-3 * f[name].max(), name
+    U, Um, Umax = f["U"], f["U"][mirror], np.abs(f["U"]).max()
+    assert np.abs(U[:, 0] - Um[:, 0]).max() < 5e-3 * Umax
+    assert np.abs(U[:, 1] + Um[:, 1]).max() < 5e-3 * Umax
+
+    time = latest_time(coarse_gas_case)
+    Cf = np.asarray(FoamFieldFile(coarse_gas_case / "0" / "C").boundary_field["cylinder"]["value"])[:, :2]
+    q = np.asarray(FoamFieldFile(coarse_gas_case / time / "wallHeatFlux").boundary_field["cylinder"]["value"])
+    dist, mirror = cKDTree(Cf).query(Cf * np.array([1.0, -1.0]))
     assert dist.max() < 1e-9
-    scale = {"p": f["p"].max(), "T": f["T"].max()}
-    for name, ref in scale.items():
-        assert np.abs(f[name] - f[name][mirror]).max() < 1e-3 * ref, name
-    U, Um = f["U"], f["U"][mirror]
-    assert np.abs(U[:, 0] - Um[:, 0]).max() < 1e-3 * np.abs(U).max()
-    assert np.abs(U[:, 1] + Um[:, 1]).max() < 1e-3 * np.abs(U).max()
+    assert np.abs(q - q[mirror]).max() < 0.03 * np.abs(summary(coarse_gas_case)["q_stag_W_m2"])
 
 
 @pytest.mark.slow

@@ -200,10 +200,10 @@ def _is_number(name: str) -> bool:
     return True
 
 
-def summarize(case: Path, log: Path | None = None) -> GasSummary:
-    """Stagnation-point values, standoff and drag of the latest time of ``case``."""
+def summarize(case: Path, time: str | None = None, log: Path | None = None) -> GasSummary:
+    """Stagnation-point values, standoff and drag at ``time`` (default the latest) of ``case``."""
     fs = free_stream(case)
-    time = latest_time(case)
+    time = time or latest_time(case)
     C = np.asarray(FoamFieldFile(case / "0" / "C").internal_field, dtype=float)
     p = np.asarray(FoamFieldFile(case / time / "p").internal_field, dtype=float)
     if p.ndim == 0:
@@ -222,8 +222,8 @@ def summarize(case: Path, log: Path | None = None) -> GasSummary:
     q_stag = -float(np.mean(q_wall[stag]))  # into the wall
 
     standoff = stagnation_line_standoff(fs, C, p)
-    cd = _last_cd(case)
-    iterations, wall_time, converged = _log_facts(log or case / "log.rhoCentralFoam")
+    cd = _cd_at(case, float(time))
+    iterations, wall_time, converged = _log_facts(log or case / "log.rhoCentralFoam", float(time))
     return GasSummary(
         standoff_m=standoff,
         p_stag_Pa=p_stag,
@@ -272,39 +272,48 @@ def _read_label_list(path: Path) -> np.ndarray:
     return np.asarray(data, dtype=int)
 
 
-def _last_cd(case: Path) -> float:
-    files = sorted((case / "postProcessing" / "forceCoeffs").glob("*/coefficient*.dat"), key=lambda f: float(f.parent.name))
-    if not files:
-        files = sorted((case / "postProcessing" / "forceCoeffs").glob("*/forceCoeffs*.dat"))
+def _cd_at(case: Path, time: float) -> float:
+    """Cd of the last forceCoeffs sample at or before ``time``."""
+    files = sorted(
+        (case / "postProcessing" / "forceCoeffs").glob("*/coefficient*.dat"), key=lambda f: float(f.parent.name)
+    )
     if not files:
         raise GasCaseError(f"{case}: no forceCoeffs output")
-    header, last = None, None
-    for line in files[-1].read_text().splitlines():
-        if line.startswith("#"):
-            header = line.lstrip("#").split()
-        elif line.strip():
-            last = line.split()
-    if header is None or last is None:
-        raise GasCaseError(f"{files[-1]}: empty")
-    return float(last[header.index("Cd")])
+    header, value = None, None
+    for f in files:
+        for line in f.read_text().splitlines():
+            if line.startswith("#"):
+                header = line.lstrip("#").split()
+            elif line.strip() and header is not None:
+                row = line.split()
+                if float(row[0]) <= time * (1 + 1e-9):
+                    value = float(row[header.index("Cd")])
+    if value is None:
+        raise GasCaseError(f"{case}: no forceCoeffs sample before time {time}")
+    return value
 
 
-def _log_facts(log: Path) -> tuple[int, float, bool]:
-    """Iterations, wall-clock seconds and whether runTimeControl stopped the run."""
+def _log_facts(log: Path, time: float) -> tuple[int, float, bool]:
+    """Steps and wall-clock seconds to ``time``, and whether runTimeControl stopped the run."""
     if not log.is_file():
         raise GasCaseError(f"no solver log {log}")
     text = log.read_text()
-    times = re.findall(r"^Time = (\S+)", text, flags=re.M)
-    clocks = re.findall(r"ClockTime = (\S+) s", text)
-    if not times or not clocks:
+    steps, clock, current = 0, None, None
+    for line in text.splitlines():
+        if line.startswith("Time = "):
+            current = float(line.split()[2])
+            if current > time * (1 + 1e-9):
+                break
+            steps += 1
+        elif "ClockTime =" in line and current is not None:
+            clock = float(re.search(r"ClockTime = (\S+)", line).group(1))
+    if clock is None:
         raise GasCaseError(f"{log}: no time steps")
-    start = re.search(r"Starting time loop", text)
-    first = float(times[0]) - 1 if start else 0.0
-    return int(round(float(times[-1]) - first)), float(clocks[-1]), "condition satisfied" in text
+    return steps, clock, "condition satisfied" in text
 
 
-def write_summary(case: Path) -> GasSummary:
-    summary = summarize(case)
+def write_summary(case: Path, time: str | None = None) -> GasSummary:
+    summary = summarize(case, time)
     out = case / "postProcessing" / "gasSummary.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(asdict(summary), indent=2) + "\n")
@@ -318,6 +327,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m dustyfoam.gas", description=__doc__.split("\n")[0])
     parser.add_argument("step", choices=("check", "init", "summary"))
     parser.add_argument("-case", default=".")
+    parser.add_argument("-time", default=None, help="summary: time to evaluate (default latest)")
     args = parser.parse_args(argv)
     case = Path(args.case).resolve()
     try:
@@ -328,7 +338,7 @@ def main(argv: list[str] | None = None) -> None:
             n = write_initial_fields(case)
             print(f"initial field from Billig's bow shock written to {n} cells")
         else:
-            s = write_summary(case)
+            s = write_summary(case, args.time)
             print(json.dumps(asdict(s), indent=2))
     except (CaseParameterError, GasCaseError, KeyError) as err:
         sys.exit(f"dustyfoam.gas {args.step}: error: {err}")

@@ -27,7 +27,7 @@ section (each half). The mesh is mirror-symmetric about y = 0 node by node.
 
 Usage::
 
-    dustyfoam-mesh [-case DIR] [-level coarse|medium|paper] [-o FILE]
+    dustyfoam-mesh [-case DIR] [-level coarse|medium|paper] [-first-cell F] [-growth G] [-o FILE]
 
 reads ``DIR/constant/caseParameters`` (see ``dustyfoam.freestream``) and writes
 MSH 2.2 (``DIR/cylinder.msh`` by default) for ``gmshToFoam``; the patch types
@@ -39,7 +39,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -68,9 +68,11 @@ class MeshLevel:
     """wall-normal growth ratio in the boundary-layer block"""
 
 
+# xcoarse, coarse, medium: a factor-2 sequence (Richardson); paper: the paper's mesh
 LEVELS: dict[str, MeshLevel] = {
+    "xcoarse": MeshLevel(n_contour=30, n_shock=20, n_free=6, first_cell=0.5, growth=1.25**2),
     "coarse": MeshLevel(n_contour=60, n_shock=40, n_free=12, first_cell=0.25, growth=1.25),
-    "medium": MeshLevel(n_contour=120, n_shock=80, n_free=20, first_cell=0.125, growth=1.15),
+    "medium": MeshLevel(n_contour=120, n_shock=80, n_free=24, first_cell=0.125, growth=1.25**0.5),
     "paper": MeshLevel(n_contour=1000, n_shock=90, n_free=30, first_cell=0.05, growth=1.1),
 }
 
@@ -306,11 +308,17 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="dustyfoam-mesh", description=__doc__.split("\n")[0])
     parser.add_argument("-case", default=".", help="case folder (reads constant/caseParameters)")
     parser.add_argument("-level", default="coarse", help=f"mesh level: {', '.join(LEVELS)}")
+    parser.add_argument("-first-cell", type=float, default=None, help="override: first cell in D/sqrt(Re_D)")
+    parser.add_argument("-growth", type=float, default=None, help="override: wall-normal growth ratio")
     parser.add_argument("-o", dest="output", default=None, help="MSH file (default CASE/cylinder.msh)")
     args = parser.parse_args(argv)
     case = Path(args.case)
     try:
         lev = level(args.level)
+        if args.first_cell is not None:
+            lev = replace(lev, first_cell=args.first_cell)
+        if args.growth is not None:
+            lev = replace(lev, growth=args.growth)
         params = case / "constant" / "caseParameters"
         fs = read_free_stream(params)
         out = Path(args.output) if args.output else case / "cylinder.msh"

@@ -1,0 +1,339 @@
+#!/usr/bin/env python3
+"""Gas-phase benchmark: run time against error, and local vs global time stepping.
+
+Usage (after ``. etc/bashrc``, from the repository top)::
+
+    python benchmarks/gas/bench_gas.py levels [-levels xcoarse coarse medium] [-np 1|2]
+    python benchmarks/gas/bench_gas.py paper-cost [-iterations 30]
+    python benchmarks/gas/bench_gas.py lts-vs-global [-level coarse] [-first-cell 0.05] [-max-minutes 15]
+    python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
+
+``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
+on each level (serial, or 2 ranks with ``-np 2``) and tabulates cells,
+iterations, wall time and the error of standoff, p_stag, q_stag and cd
+against the finest level, with Richardson extrapolation from the three finest
+levels (a factor-2 sequence) where three are there.
+
+``paper-cost`` times a few LTS iterations on the paper mesh (~310 000 cells).
+
+``lts-vs-global`` runs one mesh (by default ``coarse`` with the wall
+resolution of the paper level, first cell 0.05 D/sqrt(Re_D)) twice: the
+project's settings (LTS, local Courant number 0.2, Billig start, automatic stop) and stock
+rhoCentralFoam global time stepping (Euler, maxCo 0.5, same start). Both
+write fields every ``-write`` steps; the wall time to the same answer is
+the first written time after which the standoff and q_stag stay within 1% of
+the LTS steady answer.
+
+Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+from dustyfoam.foamrun import PROJECT_DIR, check_environment, copy_case
+from dustyfoam.gas import GasSummary, summarize
+
+TUTORIAL = PROJECT_DIR / "tutorials" / "cylinderM3" / "gas"
+OUT = PROJECT_DIR / "build" / "bench" / "gas"
+QUANTITIES = ("standoff_m", "p_stag_Pa", "q_stag_W_m2", "cd")
+
+
+def sh(args: list[str], cwd: Path, timeout: float | None = None) -> subprocess.CompletedProcess:
+    proc = subprocess.run(args, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        sys.exit(f"{' '.join(args)} failed in {cwd}:\n{proc.stdout[-3000:]}{proc.stderr[-3000:]}")
+    return proc
+
+
+def fresh_case(name: str) -> Path:
+    case = OUT / name
+    if case.exists():
+        shutil.rmtree(case)
+    return copy_case(TUTORIAL, case)
+
+
+def set_entry(case: Path, file: str, entry: str, value: str) -> None:
+    sh(["foamDictionary", file, "-entry", entry, "-set", value], cwd=case)
+
+
+# ----------------------------------------------------------------------------
+# levels
+# ----------------------------------------------------------------------------
+
+
+def run_level(level: str, nprocs: int) -> dict:
+    case = fresh_case(f"level-{level}-np{nprocs}")
+    script = "./Allrun-parallel" if nprocs > 1 else "./Allrun"
+    start = time.perf_counter()
+    sh([script, "-level", level], cwd=case)
+    total = time.perf_counter() - start
+    s = asdict(summarize(case))
+    s.update(level=level, nprocs=nprocs, total_wall_s=total)
+    return s
+
+
+def richardson(f1: float, f2: float, f3: float, r: float = 2.0) -> tuple[float, float] | None:
+    """(extrapolated value, observed order) from coarse f1, medium f2, fine f3 (ratio r)."""
+    d21, d32 = f2 - f1, f3 - f2
+    if d21 == 0 or d32 == 0 or d32 / d21 <= 0:
+        return None  # not monotone: no Richardson estimate
+    p = math.log(d21 / d32) / math.log(r)
+    return f3 + d32 / (r**p - 1), p
+
+
+def levels_table(results: list[dict]) -> str:
+    results = sorted(results, key=lambda s: s["cells"])
+    finest = results[-1]
+    extrap: dict[str, tuple[float, float] | None] = {q: None for q in QUANTITIES}
+    if len(results) >= 3:
+        for q in QUANTITIES:
+            extrap[q] = richardson(*(r[q] for r in results[-3:]))
+    lines = [
+        "| level | ranks | cells | iterations | wall time to steady [s] | standoff [mm] | p_stag [Pa] | q_stag [W/m²] | cd |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        cells = [r["level"], str(r["nprocs"]), str(r["cells"]), str(r["iterations"]), f"{r['wall_time_s']:.0f}"]
+        for q, scale, fmt in (("standoff_m", 1e3, ".3f"), ("p_stag_Pa", 1, ".0f"), ("q_stag_W_m2", 1, ".0f"), ("cd", 1, ".4f")):
+            err = (r[q] - finest[q]) / abs(finest[q]) * 100
+            tail = "" if r is finest else f" ({err:+.2f}%)"
+            cells.append(f"{r[q] * scale:{fmt}}{tail}")
+        lines.append("| " + " | ".join(cells) + " |")
+    if any(extrap.values()):
+        row = ["Richardson (3 finest)", "", "", "", ""]
+        for q, scale, fmt in (("standoff_m", 1e3, ".3f"), ("p_stag_Pa", 1, ".0f"), ("q_stag_W_m2", 1, ".0f"), ("cd", 1, ".4f")):
+            e = extrap[q]
+            if e is None:
+                row.append("not monotone")
+            else:
+                err = (finest[q] - e[0]) / abs(e[0]) * 100
+                row.append(f"{e[0] * scale:{fmt}} (order {e[1]:.1f}; finest {err:+.2f}%)")
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------
+# paper level cost
+# ----------------------------------------------------------------------------
+
+
+def paper_cost(iterations: int) -> dict:
+    case = fresh_case("paper-cost")
+    start = time.perf_counter()
+    sh(["./Allrun.pre", "-level", "paper"], cwd=case)
+    pre = time.perf_counter() - start
+    set_entry(case, "system/controlDict", "endTime", str(iterations))
+    set_entry(case, "system/controlDict", "writeInterval", str(10 * iterations))
+    log = case / "log.rhoCentralFoam"
+    log.write_text(sh(["rhoCentralFoam"], cwd=case).stdout)
+    clocks = [float(line.split()[2]) for line in log.read_text().splitlines() if line.startswith("ExecutionTime")]
+    skip = len(clocks) // 3  # leave out start-up
+    per_it = (clocks[-1] - clocks[skip]) / (len(clocks) - 1 - skip)
+    cells = summarize_cells(case)
+    return {"cells": cells, "preprocess_s": pre, "s_per_iteration": per_it, "iterations_timed": len(clocks)}
+
+
+def summarize_cells(case: Path) -> int:
+    text = (case / "log.checkMesh").read_text()
+    for line in text.splitlines():
+        if line.strip().startswith("cells:"):
+            return int(line.split()[1])
+    return -1
+
+
+# ----------------------------------------------------------------------------
+# LTS against global time stepping
+# ----------------------------------------------------------------------------
+
+
+def prepare(name: str, level: str, first_cell: float | None) -> Path:
+    case = fresh_case(name)
+    args = ["./Allrun.pre", "-level", level]
+    if first_cell is not None:
+        args += ["-first-cell", str(first_cell)]
+    sh(args, cwd=case)
+    return case
+
+
+def run_solver(case: Path, max_minutes: float) -> float:
+    start = time.perf_counter()
+    with open(case / "log.rhoCentralFoam", "w") as log:
+        try:
+            subprocess.run(["rhoCentralFoam"], cwd=case, stdout=log, stderr=subprocess.STDOUT, timeout=60 * max_minutes)
+        except subprocess.TimeoutExpired:
+            pass
+    return time.perf_counter() - start
+
+
+def history(case: Path) -> list[GasSummary]:
+    times = sorted((p.name for p in case.iterdir() if p.is_dir() and _number(p.name) and float(p.name) > 0), key=float)
+    out = []
+    for t in times:
+        if (case / t / "wallHeatFlux").is_file():
+            out.append(summarize(case, t))
+    return out
+
+
+def _number(s: str) -> bool:
+    try:
+        float(s)
+    except ValueError:
+        return False
+    return True
+
+
+def time_to_answer(hist: list[GasSummary], ref: GasSummary, tol: float = 0.01) -> GasSummary | None:
+    """First summary after which standoff and q_stag stay within ``tol`` of ``ref``."""
+    ok = [
+        abs(h.standoff_m / ref.standoff_m - 1) <= tol and abs(h.q_stag_W_m2 / ref.q_stag_W_m2 - 1) <= tol for h in hist
+    ]
+    for i in range(len(hist)):
+        if all(ok[i:]):
+            return hist[i]
+    return None
+
+
+def lts_vs_global(level: str, first_cell: float | None, max_minutes: float, write: int) -> dict:
+    lts = prepare("lts", level, first_cell)
+    set_entry(lts, "system/controlDict", "writeInterval", str(write))
+    set_entry(lts, "system/controlDict", "purgeWrite", "0")
+    wall_lts = run_solver(lts, max_minutes)
+    hist_lts = history(lts)
+    ref = hist_lts[-1]
+
+    glob = OUT / "global"
+    if glob.exists():
+        shutil.rmtree(glob)
+    shutil.copytree(lts, glob, ignore=lambda d, n: [x for x in n if (_number(x) and float(x) > 0) or x in ("postProcessing", "log.rhoCentralFoam")])
+    set_entry(glob, "system/fvSchemes", "ddtSchemes/default", "Euler")
+    cd = "system/controlDict"
+    for entry, value in (
+        ("adjustTimeStep", "yes"),
+        ("maxCo", "0.5"),
+        ("deltaT", "1e-10"),
+        ("maxDeltaT", "1"),
+        ("endTime", "1"),
+        ("writeControl", "timeStep"),
+        ("writeInterval", str(write)),
+        ("purgeWrite", "0"),
+        ("timePrecision", "10"),
+    ):
+        set_entry(glob, cd, entry, value)
+    sh(["foamDictionary", cd, "-entry", "functions/steadyState", "-remove"], cwd=glob)
+    wall_global = run_solver(glob, max_minutes)
+    hist_global = history(glob)
+
+    hit_lts = time_to_answer(hist_lts, ref)
+    hit_global = time_to_answer(hist_global, ref)
+    return {
+        "level": level,
+        "first_cell": first_cell,
+        "cells": ref.cells,
+        "lts_steady": asdict(ref),
+        "lts_wall_to_stop_s": ref.wall_time_s,
+        "lts_to_1pct": asdict(hit_lts) if hit_lts else None,
+        "global_to_1pct": asdict(hit_global) if hit_global else None,
+        "global_last": asdict(hist_global[-1]) if hist_global else None,
+        "global_wall_s": wall_global,
+        "max_minutes": max_minutes,
+    }
+
+
+def lts_table(r: dict) -> str:
+    ref = r["lts_steady"]
+    lines = [
+        f"Mesh: level {r['level']}, first cell {r['first_cell']} D/sqrt(Re_D), {r['cells']} cells; "
+        "to 1%: first written step after which standoff and q_stag stay within 1% of the LTS steady answer.",
+        "",
+        "| run | steps to 1% | wall time to 1% [s] | steps run | wall time run [s] | standoff [mm] | q_stag [W/m²] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    hit = r["lts_to_1pct"]
+    lines.append(
+        f"| LTS (maxCo 0.2, auto stop) | {hit['iterations'] if hit else '-'} | {hit['wall_time_s'] if hit else '-'} | "
+        f"{ref['iterations']} | {ref['wall_time_s']:.0f} | {ref['standoff_m'] * 1e3:.3f} | {ref['q_stag_W_m2']:.0f} |"
+    )
+    g, last = r["global_to_1pct"], r["global_last"]
+    if last:
+        lines.append(
+            f"| global (Euler, maxCo 0.5) | {g['iterations'] if g else 'not reached'} | {g['wall_time_s'] if g else '-'} | "
+            f"{last['iterations']} | {last['wall_time_s']:.0f} | {last['standoff_m'] * 1e3:.3f} | {last['q_stag_W_m2']:.0f} |"
+        )
+    if hit and g:
+        lines += ["", f"Speed-up of LTS to the same answer: {g['wall_time_s'] / hit['wall_time_s']:.1f}x"]
+    elif hit and last:
+        lines += [
+            "",
+            f"Global time stepping did not reach the answer in {last['wall_time_s']:.0f} s: "
+            f"speed-up > {last['wall_time_s'] / hit['wall_time_s']:.1f}x",
+        ]
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------
+
+
+def save(name: str, data: object) -> None:
+    OUT.mkdir(parents=True, exist_ok=True)
+    meta = {"date": datetime.date.today().isoformat(), "cores": os.cpu_count()}
+    (OUT / f"{name}.json").write_text(json.dumps({"meta": meta, "data": data}, indent=2) + "\n")
+
+
+def load(name: str) -> object | None:
+    f = OUT / f"{name}.json"
+    return json.loads(f.read_text())["data"] if f.is_file() else None
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("levels")
+    p.add_argument("-levels", nargs="+", default=["xcoarse", "coarse", "medium"])
+    p.add_argument("-np", type=int, default=1)
+    p = sub.add_parser("paper-cost")
+    p.add_argument("-iterations", type=int, default=30)
+    p = sub.add_parser("lts-vs-global")
+    p.add_argument("-level", default="coarse")
+    p.add_argument("-first-cell", type=float, default=0.05)
+    p.add_argument("-max-minutes", type=float, default=15)
+    p.add_argument("-write", type=int, default=500)
+    sub.add_parser("table")
+    args = parser.parse_args()
+    check_environment()
+
+    if args.cmd == "levels":
+        old = {(r["level"], r["nprocs"]): r for r in (load("levels") or [])}
+        for level in args.levels:
+            old[(level, args.np)] = run_level(level, args.np)
+            save("levels", list(old.values()))
+    elif args.cmd == "paper-cost":
+        save("paper-cost", paper_cost(args.iterations))
+    elif args.cmd == "lts-vs-global":
+        save("lts-vs-global", lts_vs_global(args.level, args.first_cell, args.max_minutes, args.write))
+
+    levels, paper, lts = load("levels"), load("paper-cost"), load("lts-vs-global")
+    if levels:
+        print(levels_table(levels))
+    if paper:
+        print(
+            f"\npaper level: {paper['cells']} cells, {paper['s_per_iteration']:.3f} s per LTS iteration (serial); "
+            f"mesh + initial field {paper['preprocess_s']:.0f} s"
+        )
+    if lts:
+        print()
+        print(lts_table(lts))
+
+
+if __name__ == "__main__":
+    main()
