@@ -1,0 +1,197 @@
+"""DSMC collisions against kinetic theory (tutorials/validation/homogeneousCooling).
+
+A periodic box of spheres with Maxwellian velocities and spins and no gas
+forces, cooled by the cloud's ``dsmc`` collision model only:
+
+- elastic smooth spheres: the measured collision frequency per particle
+  equals the dilute-gas value ``4 n d^2 sqrt(pi T_tr/m)`` with
+  ``T_tr = m <|v - w|^2>/3`` in joules per particle (``kinetic.py``);
+- rough inelastic spheres: ``T_tr(t)``, ``T_rot(t)`` follow the
+  homogeneous-cooling ODEs (Huthmann & Zippelius 1997; Luding et al. 1998)
+  with ``e_n = a_pn`` and ``beta = -a_pt`` (eq. 15 as printed keeps the sign
+  of the tangential slip, U_t+ = a_pt U_t-; a_pt = 0.9 is nearly smooth);
+- the results do not depend on the parcel weight (nor on unequal weights
+  in a cell) within the statistical error;
+- serial and 2-rank runs agree; a restart continues the run bit for bit;
+- momentum: conserved to round-off with equal weights, a zero-mean random
+  walk of the size of the statistical error with unequal weights.
+
+The statistical error of T at one instant is about sqrt(2/(3 N)) with N
+parcels (0.6% at 16000); the ODE starts from the run's measured initial
+temperatures, so the tolerances hold the dynamics' own noise.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dustyfoam import cooling as C
+from dustyfoam.foamrun import run
+
+CASE = "validation/homogeneousCooling"
+
+
+def set_entries(case: Path, **entries: str) -> None:
+    for key, value in entries.items():
+        run(["foamDictionary", "constant/caseParameters", "-entry", key, "-set", value], cwd=case)
+
+
+def run_case(case: Path, parallel: bool = False, **entries: str) -> tuple[C.CoolingParameters, dict]:
+    set_entries(case, **entries)
+    run(["./Allrun", "-parallel"] if parallel else ["./Allrun"], cwd=case)
+    log = (case / "log.dustyParcelFoam").read_text()
+    assert "End" in log, log[-2000:]
+    return C.read_parameters(case), C.read_temperatures(case)
+
+
+def ode_errors(params: C.CoolingParameters, d: dict) -> tuple[float, float]:
+    """Max relative deviation of T_tr and T_rot from the ODEs."""
+    T_tr, T_rot = C.reference(params, d["t"], d["T_tr"][0], d["T_rot"][0])
+    e_tr = float(np.max(np.abs(d["T_tr"] / T_tr - 1)))
+    e_rot = float(np.max(np.abs(d["T_rot"] / T_rot - 1))) if params.T_rot0 > 0 else 0.0
+    return e_tr, e_rot
+
+
+@pytest.fixture
+def cooling(case_copy: Callable[[str], Path]) -> Path:
+    return case_copy(CASE)
+
+
+def test_parameters_json(cooling: Path) -> None:
+    import json
+
+    run(["python", "-m", "dustyfoam.cooling", "parameters", "."], cwd=cooling)
+    data = json.loads((cooling / "postProcessing" / "parameters.json").read_text())
+    for key in ("a_pn", "a_pt", "d_m", "rho_p", "n_per_m3", "T_tr0", "T_rot0"):
+        assert key in data
+    assert data["a_pn"] == 0.5 and data["a_pt"] == 0.9
+
+
+def test_elastic_smooth_collision_frequency(cooling: Path) -> None:
+    params, d = run_case(cooling, a_pn="1", a_pt="1", nParcels="16000")
+    # elastic smooth spheres with equal weights: energy exactly conserved
+    assert np.max(np.abs(d["T_tr"] / d["T_tr"][0] - 1)) < 1e-9
+    assert np.max(np.abs(d["T_rot"] / d["T_rot"][0] - 1)) < 1e-12
+    measured = (d["collisions"][-1] - d["collisions"][0]) / (d["t"][-1] - d["t"][0])
+    theory = params.collision_frequency(float(np.mean(d["T_tr"])))
+    ratio = measured / theory
+    print(f"collision frequency: measured {measured:.6g} 1/s, theory {theory:.6g} 1/s,"
+          f" ratio {ratio:.5f}")
+    assert abs(ratio - 1) < 0.02
+    # 8.5 collisions per particle over the run (omega_c t = 14250/s x 0.6 ms)
+    assert d["collisions"][-1] > 8
+
+
+@pytest.mark.parametrize(
+    "a_pn, a_pt, T_rot0",
+    [("0.5", "0.9", "1.4e-10"), ("0.8", "-0.5", "0.3e-10")],
+    ids=["paper-0.5-0.9", "rough-0.8--0.5"],
+)
+def test_cooling_follows_odes(cooling: Path, a_pn: str, a_pt: str, T_rot0: str) -> None:
+    params, d = run_case(cooling, a_pn=a_pn, a_pt=a_pt, T_rot0=T_rot0, nParcels="16000")
+    e_tr, e_rot = ode_errors(params, d)
+    print(f"(a_pn, a_pt) = ({a_pn}, {a_pt}): max error T_tr {e_tr:.4f}, T_rot {e_rot:.4f},"
+          f" T_tr(end)/T_tr(0) = {d['T_tr'][-1] / d['T_tr'][0]:.3f},"
+          f" T_rot(end)/T_rot(0) = {d['T_rot'][-1] / d['T_rot'][0]:.3f}")
+    assert e_tr < 0.03 and e_rot < 0.03
+    # it does cool substantially (not a trivially flat comparison)
+    assert d["T_tr"][-1] < 0.5 * d["T_tr"][0]
+
+
+def test_weight_independence(cooling: Path, tmp_path: Path) -> None:
+    results = {}
+    for label, entries in {
+        "w=8": dict(nParcels="4000"),
+        "w=2": dict(nParcels="16000"),
+        "spread": dict(nParcels="16000", weightSpread="0.6"),
+    }.items():
+        case = tmp_path / label
+        run(["cp", "-r", str(cooling), str(case)], cwd=tmp_path)
+        params, d = run_case(case, **entries)
+        results[label] = (params, d)
+    finals = {}
+    for label, (params, d) in results.items():
+        n = params.nParcels
+        e_tr, e_rot = ode_errors(params, d)
+        # statistical error ~ 1/sqrt(N): 3% at 16000 parcels scaled
+        tol = 0.03 * math.sqrt(16000 / n)
+        print(f"{label}: {n} parcels, max error T_tr {e_tr:.4f}, T_rot {e_rot:.4f} (tol {tol:.3f})")
+        assert e_tr < tol and e_rot < tol, label
+        finals[label] = (d["T_tr"][-1], d["collisions"][-1])
+    # the runs agree with each other within the statistical error
+    ref_T, ref_c = finals["w=2"]
+    for label, (T, c) in finals.items():
+        assert abs(T / ref_T - 1) < 0.05, label
+        assert abs(c / ref_c - 1) < 0.03, label
+
+    # Unequal weights: momentum conserved in expectation only, its random
+    # walk a small fraction of the thermal momentum scale
+    params = results["spread"][0]
+    p = C.read_momentum(tmp_path / "spread")
+    P = np.stack([p["Px"], p["Py"], p["Pz"]], axis=1)
+    n_real = params.n_per_m3 * 4e-3 * 4e-3 * 1e-3
+    scale = n_real * params.mass * math.sqrt(params.T_tr0 / params.mass)
+    drift = float(np.max(np.linalg.norm(P - P[0], axis=1))) / scale
+    print(f"unequal weights: momentum drift {drift:.2e} of the thermal scale")
+    assert 0 < drift < 0.05
+
+
+def test_momentum_conserved_equal_weights(cooling: Path) -> None:
+    params, _ = run_case(cooling)
+    p = C.read_momentum(cooling)
+    P = np.stack([p["Px"], p["Py"], p["Pz"]], axis=1)
+    n_real = params.n_per_m3 * 4e-3 * 4e-3 * 1e-3
+    scale = n_real * params.mass * math.sqrt(params.T_tr0 / params.mass)
+    drift = float(np.max(np.linalg.norm(P - P[0], axis=1))) / scale
+    assert drift < 1e-10
+    # energy decreases monotonically (inelastic collisions only)
+    assert np.all(np.diff(p["E"]) <= 1e-12 * p["E"][0])
+
+
+def test_serial_and_two_ranks_agree(cooling: Path, tmp_path: Path) -> None:
+    serial = tmp_path / "serial"
+    run(["cp", "-r", str(cooling), str(serial)], cwd=tmp_path)
+    params, ds = run_case(serial, nParcels="16000")
+    _, dp = run_case(cooling, parallel=True, nParcels="16000")
+    assert "Finalising parallel run" in (cooling / "log.dustyParcelFoam").read_text()
+    assert len(dp["t"]) == len(ds["t"])
+    # the same initial cloud on any number of ranks
+    assert dp["T_tr"][0] == pytest.approx(ds["T_tr"][0], rel=1e-12)
+    e_tr, e_rot = ode_errors(params, dp)
+    print(f"2 ranks: max error T_tr {e_tr:.4f}, T_rot {e_rot:.4f}")
+    assert e_tr < 0.03 and e_rot < 0.03
+    assert np.max(np.abs(dp["T_tr"] / ds["T_tr"] - 1)) < 0.04
+    assert abs(dp["collisions"][-1] / ds["collisions"][-1] - 1) < 0.03
+    p = C.read_momentum(cooling)
+    assert np.max(np.abs(p["Px"] - p["Px"][0])) < 1e-9 * np.max(np.abs(p["E"]))
+
+
+def test_restart_continues_exactly(cooling: Path, tmp_path: Path) -> None:
+    set_entries(cooling, endTime="3e-4", nWrites="2")
+    whole = tmp_path / "whole"
+    run(["cp", "-r", str(cooling), str(whole)], cwd=tmp_path)
+    _, d_whole = run_case(whole)
+
+    # the same case stopped at the first write time, then restarted
+    set_entries(cooling, endTime="1.5e-4", nWrites="1")
+    run(["./Allrun"], cwd=cooling)
+    set_entries(cooling, endTime="3e-4", nWrites="2")
+    run(["dustyParcelFoam"], cwd=cooling, log="dustyParcelFoam.restart")
+    d = C.read_temperatures(cooling)
+    assert len(d["t"]) == len(d_whole["t"])
+    for key in ("T_tr", "T_rot", "collisions"):
+        assert np.array_equal(d[key], d_whole[key]), key
+
+
+def test_bad_restitution_is_reported(cooling: Path) -> None:
+    set_entries(cooling, a_pn="1.5")
+    with pytest.raises(subprocess.CalledProcessError):
+        run(["./Allrun"], cwd=cooling)
+    log = (cooling / "log.dustyParcelFoam").read_text()
+    assert "apn" in log and "1.5" in log
