@@ -214,7 +214,9 @@ def statement_checks(directory: Path | str) -> dict[str, object]:
     out["indicatrix_modes"] = modes
 
     try:
-        out["prism_over_sphere_mode_v_90"] = row(rows, 90, "prism").mode_v / row(rows, 90, "sphere").mode_v
+        # A non-rotating sphere's rebound is deterministic: its most probable
+        # value is its mean, exact (the histogram's bin centre is not)
+        out["prism_over_sphere_mode_v_90"] = row(rows, 90, "prism").mode_v / row(rows, 90, "sphere").mean_v
         out["prism_over_sphere_mean_v_90"] = row(rows, 90, "prism").mean_v / row(rows, 90, "sphere").mean_v
     except (KeyError, ZeroDivisionError):
         pass

@@ -8,7 +8,7 @@ non-spherical mixture per angle (1 = unimodal), the prisms' most probable
 normal rebound velocity over the sphere's at 90 deg, the prisms' fraction of
 rebounds with 2-5 contacts (at 30 and 90 deg) and the mean |mean - mode|.
 
-Usage: ./readings.py [-nTrials N]      (default 50000 per angle and shape)
+Usage: ./readings.py [-nTrials N]      (default 100000 per angle and shape)
 About a minute per reading on two cores at the default N.
 """
 
@@ -30,6 +30,7 @@ READINGS: list[tuple[str, dict[str, str]]] = [
     ("n = 0.61 (DESIGN), 50 m/s", {"speed": "50"}),
     ("n = 0.61 (DESIGN), 100 m/s", {"speed": "100"}),
     ("n = 0.61 (DESIGN), 200 m/s", {"speed": "200"}),
+    ("n = 0.61 (DESIGN), 250 m/s", {"speed": "250"}),
     ("n = 0.61 (DESIGN), 300 m/s", {"speed": "300"}),
     ("n = 0.61 (DESIGN), 600 m/s", {"speed": "600"}),
     ("n = -0.61 (literal OCR), 100 m/s", {"speed": "100", "rebound/n": "-0.61"}),
@@ -45,7 +46,7 @@ def run_reading(entries: dict[str, str], n_trials: int, work: Path) -> Path:
         shutil.rmtree(case)
     shutil.copytree(CASE / "system", case / "system")
     env = {**os.environ, "PWD": str(case)}
-    settings = {"nTrials": str(n_trials), "indicatrix3D": "false", **entries}
+    settings = {"nTrials": str(n_trials), "indicatrix3D": "false", "binWidth": "0.005", **entries}
     for entry, value in settings.items():
         subprocess.run(["foamDictionary", "-entry", entry, "-set", value, "system/reboundStatisticsDict"],
                        cwd=case, env=env, check=True, capture_output=True)
@@ -55,7 +56,7 @@ def run_reading(entries: dict[str, str], n_trials: int, work: Path) -> Path:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("-nTrials", type=int, default=50000)
+    parser.add_argument("-nTrials", type=int, default=100000)
     args = parser.parse_args()
     print("| reading | modes of F, non-spherical, alpha1 = 10..90 | prism/sphere mode v+ at 90 | prism 2-5 contacts at 30 / 90 | mean contacts prism at 90 | mean |mean - mode| |")
     print("|---|---|---|---|---|---|")

@@ -46,9 +46,14 @@ Description
     are nonlinear through 0.5 du_c: they are solved by successive
     substitution on the normal velocity change dv_p (for a given dv_p the
     tangential equations are linear in du_p, dw_p and solved exactly),
-    starting from the frictionless value, until the relative change is
-    below 'tolerance'; if that does not converge within 'maxIterations'
-    a secant iteration on the same equation takes over, and a contact
+    starting from the frictionless value and accelerated by the secant
+    method on the same fixed point, until the relative change is below
+    'tolerance'.  Where that does not converge within 'maxIterations', or
+    lands on dv_p <= 0 (a wall pulling the body, which the equations admit
+    and which gains energy), the root with dv_p > 0 is bracketed (the
+    residual is negative at dv_p = 0 and grows like the Schur complement of
+    K) and found by regula falsi; with dv_p > 0 every contact dissipates
+    (the impulse works against the mean contact-point velocity).  A contact
     that still fails is reported (reboundResult::converged), never hidden.
 
     Coefficient laws (dictionary entries, defaults as in DESIGN.md):
@@ -75,10 +80,19 @@ Description
     angular momentum and the kinetic energy exactly (to the tolerance of
     the mid-point iteration, ~1e-15), and the body's height above the wall
     is followed with steps no longer than the time the lowest point needs
-    to reach the wall (conservative advancement, bounded below by
-    minStepFraction and above by maxStepAngle); a penetration deeper than
-    contactTolerance times the bounding radius is located by regula falsi
-    on the step length.  The number of contacts is reported.
+    to reach the wall at the largest rate it can have (conservative
+    advancement: |V_n| plus 1.2 |Omega| times the bounding radius), but at
+    least the time to move minStepFraction of the bounding radius at that
+    rate and at most maxStepAngle of rotation; a penetration deeper than
+    contactTolerance times the bounding radius at the end of a step is
+    located by Newton's method on the step length (bracketed), and the
+    impulse is applied there.  A touch that dips in and out of the wall
+    within one minimum step (depth below ~minStepFraction^2/8 of the
+    bounding radius, grazing) can be missed; the final state is always
+    outside the wall and moving away (or reported as not separated).
+    minStepFraction 0.02 instead of 0.1 changes the means by ~2e-5 and
+    the mean number of contacts by 0.03%.  The number of contacts is
+    reported.
 
     Frames and orientation: U, omega and wallNormal are in the world
     frame; the quaternion q maps body to world coordinates
