@@ -51,8 +51,10 @@ def run(
     """
     check_environment()
     start = time.perf_counter()
+    # OpenFOAM warns when PWD is not the working directory
+    env = dict(os.environ, PWD=str(Path(cwd).resolve()))
     proc = subprocess.run(
-        args, cwd=cwd, capture_output=True, text=True, timeout=timeout, check=False
+        args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout, check=False
     )
     wall = time.perf_counter() - start
     if log is not None:
