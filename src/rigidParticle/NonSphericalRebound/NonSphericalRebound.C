@@ -542,13 +542,28 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             }
         }
 
-        // Separated for good: moving away and clear of the bounding sphere
-        // (or not rotating, so the lowest point only moves away)
+        // Separated for good: moving away, and the centre clears the
+        // bounding sphere before the lowest point can sink to it.  The
+        // lowest point sinks at most at omegaMax*Rb (|Omega| <= |L|/J_min in
+        // free flight) and never below Rb, so over tau >= 0
+        //   gap(tau) >= z + Vn tau - min(Rb, sigma + omegaMax Rb tau),
+        // whose minimum is at tau* = (Rb - sigma)/(omegaMax Rb)
         const scalar Vn = n & V;
-        if (Vn > 0 && (s.z >= Rb || omegaMax*Rb <= SMALL*mag(V)))
+        if (Vn > 0)
         {
-            result.separated = true;
-            break;
+            const scalar sinkRate = omegaMax*Rb;
+            if (sinkRate <= SMALL*mag(V) || s.z >= Rb)
+            {
+                result.separated = true;
+                break;
+            }
+            const scalar sigma = s.z - gap;
+            const scalar tauStar = (Rb - sigma)/sinkRate;
+            if (gap >= 0 && s.z + Vn*tauStar >= Rb)
+            {
+                result.separated = true;
+                break;
+            }
         }
         if (Vn <= 0 && omegaMax*Rb <= VSMALL)
         {
