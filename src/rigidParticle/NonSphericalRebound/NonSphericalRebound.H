@@ -72,8 +72,10 @@ Description
     the body moves and turns freely (no gravity, no gas forces during the
     rebound) until another point of it reaches the wall while approaching
     it; then the contact model is applied again.  The rebound ends when the
-    body separates for good: its centre moves away from the wall and is
-    higher than the body's bounding radius.  Free flight is integrated
+    body separates for good: its centre moves away from the wall and
+    reaches the height of the body's bounding radius before the lowest
+    point could sink back to the wall (it sinks at most at |L|/J_min times
+    the bounding radius).  Free flight is integrated
     with the implicit mid-point rule for the body-frame angular momentum
     L_b (Euler's equations dL_b/dt = L_b x J^-1 L_b) and the Cayley
     rotation of the orientation, which together conserve the world
