@@ -118,9 +118,10 @@ bool Foam::DustyParcel<ParcelType>::move
             p.stepFraction() = sf0 + t/trackTime;
         }
 
-        // Rotation vector: integral of omega over t
+        // Rotation vector: integral of omega over t (a sphere's
+        // orientation is of no consequence: skipped)
         const vector theta =
-            omega_*t + dW*(t*t)*phi2(t*kOmega);
+            shape_ ? omega_*t + dW*(t*t)*phi2(t*kOmega) : vector::zero;
         const scalar magTheta = mag(theta);
         if (magTheta > VSMALL)
         {

@@ -17,7 +17,20 @@ License
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
-#include <chrono>
+#include <time.h>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    //- CPU time of the calling thread [s] (the machine may be shared)
+    inline double threadCpuTime()
+    {
+        timespec ts;
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return ts.tv_sec + 1e-9*ts.tv_nsec;
+    }
+}
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -30,11 +43,10 @@ void Foam::DSMCCollision<CloudType>::reserve(const label n)
     }
     const label cap = max(n, label(1.25*parcels_.size()) + 16);
     parcels_.setSize(cap);
-    v_.setSize(cap);
-    omega_.setSize(cap);
-    r_.setSize(cap);
-    m_.setSize(cap);
-    w_.setSize(cap);
+    cellOf_.setSize(cap);
+    src_.setSize(cap);
+    raw_.setSize(cap);
+    P_.setSize(cap);
     touched_.setSize(cap);
 }
 
@@ -238,7 +250,7 @@ Foam::DSMCCollision<CloudType>::~DSMCCollision()
     {
         Info<< "dsmc: " << nSteps_ << " steps, " << ps << " parcel-steps, "
             << nc << " collisions (" << nc/ps
-            << " per parcel-step), collide time " << t << " s, "
+            << " per parcel-step), collide CPU time " << t << " s, "
             << 1e9*t*Pstream::nProcs()/ps << " ns per parcel-step"
             << " (core time)" << endl;
     }
@@ -265,36 +277,44 @@ void Foam::DSMCCollision<CloudType>::collide()
         writeTemperatures(runTime.value() - dt, true);
     }
 
-    const auto start = std::chrono::steady_clock::now();
+    const double start = threadCpuTime();
 
-    // 1. Counting sort of the parcels by cell into packed arrays
+    // 1. One pass over the cloud: the parcels' data in cloud order, then a
+    //    counting sort by cell into the packed array P_
     const label nP = cloud.size();
     reserve(nP);
 
     cellStart_ = 0;
-    for (const parcelType& p : cloud)
     {
-        ++cellStart_[p.cell() + 1];
+        const scalar c = pi*4.0/3.0;
+        label k = 0;
+        for (parcelType& p : cloud)
+        {
+            const label celli = p.cell();
+            parcels_[k] = &p;
+            cellOf_[k] = celli;
+            packedParcel& q = raw_[k];
+            q.v = p.U();
+            q.omega = p.omega();
+            const scalar r = p.rEq();
+            q.r = r;
+            q.m = c*p.rho()*r*r*r;
+            q.w = p.nParticle();
+            ++cellStart_[celli + 1];
+            ++k;
+        }
     }
     for (label celli = 0; celli < nCells; ++celli)
     {
         cellStart_[celli + 1] += cellStart_[celli];
         cursor_[celli] = cellStart_[celli];
     }
+    for (label k = 0; k < nP; ++k)
     {
-        const scalar c = pi*4.0/3.0;
-        for (parcelType& p : cloud)
-        {
-            const label k = cursor_[p.cell()]++;
-            parcels_[k] = &p;
-            v_[k] = p.U();
-            omega_[k] = p.omega();
-            const scalar r = p.rEq();
-            r_[k] = r;
-            m_[k] = c*p.rho()*r*r*r;
-            w_[k] = p.nParticle();
-            touched_[k] = 0;
-        }
+        const label s = cursor_[cellOf_[k]]++;
+        P_[s] = raw_[k];
+        src_[s] = k;
+        touched_[s] = 0;
     }
 
     const bool reset =
@@ -311,7 +331,7 @@ void Foam::DSMCCollision<CloudType>::collide()
         {
             if (n == 1)
             {
-                weightTimeAccum_[celli] += w_[k0]*dt;
+                weightTimeAccum_[celli] += P_[k0].w*dt;
             }
             continue;
         }
@@ -319,10 +339,10 @@ void Foam::DSMCCollision<CloudType>::collide()
         scalar wMax = 0, wMin = GREAT, sw = 0, rMax = 0;
         for (label k = k0; k < k0 + n; ++k)
         {
-            wMax = max(wMax, w_[k]);
-            wMin = min(wMin, w_[k]);
-            sw += w_[k];
-            rMax = max(rMax, r_[k]);
+            wMax = max(wMax, P_[k].w);
+            wMin = min(wMin, P_[k].w);
+            sw += P_[k].w;
+            rMax = max(rMax, P_[k].r);
         }
         weightTimeAccum_[celli] += sw*dt;
         const bool equalWeights = (wMax - wMin) <= 1e-12*wMax;
@@ -334,13 +354,13 @@ void Foam::DSMCCollision<CloudType>::collide()
             vector vMean(Zero);
             for (label k = k0; k < k0 + n; ++k)
             {
-                vMean += v_[k];
+                vMean += P_[k].v;
             }
             vMean /= n;
             scalar dev2 = 0;
             for (label k = k0; k < k0 + n; ++k)
             {
-                dev2 = max(dev2, magSqr(v_[k] - vMean));
+                dev2 = max(dev2, magSqr(P_[k].v - vMean));
             }
             sgMax = pi*sqr(2*rMax)*2*sqrt(dev2);
             if (sgMax <= 0)
@@ -370,14 +390,14 @@ void Foam::DSMCCollision<CloudType>::collide()
                 ++j;
             }
 
-            const vector g(v_[j] - v_[i]);
-            const scalar sg = pi*sqr(r_[i] + r_[j])*mag(g);
+            const vector g(P_[j].v - P_[i].v);
+            const scalar sg = pi*sqr(P_[i].r + P_[j].r)*mag(g);
             if (sg > sgMax)
             {
                 sgMax = sg;
             }
 
-            const scalar wPair = max(w_[i], w_[j]);
+            const scalar wPair = max(P_[i].w, P_[j].w);
             if (rnd.sample01()*sgMax*wMax >= sg*wPair)
             {
                 continue;
@@ -387,8 +407,8 @@ void Foam::DSMCCollision<CloudType>::collide()
             const scalar u2 = rnd.sample01();
             const vector nij(roughSphereCollision::sampleContactNormal(g, u1, u2));
 
-            const scalar mi = m_[i], ri = r_[i], Ii = 0.4*mi*ri*ri;
-            const scalar mj = m_[j], rj = r_[j], Ij = 0.4*mj*rj*rj;
+            const scalar mi = P_[i].m, ri = P_[i].r, Ii = 0.4*mi*ri*ri;
+            const scalar mj = P_[j].m, rj = P_[j].r, Ij = 0.4*mj*rj*rj;
 
             if (equalWeights)
             {
@@ -396,20 +416,20 @@ void Foam::DSMCCollision<CloudType>::collide()
                 (
                     kernel_.collide
                     (
-                        mi, ri, Ii, v_[i], omega_[i],
-                        mj, rj, Ij, v_[j], omega_[j], nij
+                        mi, ri, Ii, P_[i].v, P_[i].omega,
+                        mj, rj, Ij, P_[j].v, P_[j].omega, nij
                     )
                 )
                 {
                     touched_[i] = 1;
                     touched_[j] = 1;
                     ++nColl;
-                    realColl += w_[i] + w_[j];
+                    realColl += P_[i].w + P_[j].w;
                 }
             }
             else
             {
-                vector vi(v_[i]), oi(omega_[i]), vj(v_[j]), oj(omega_[j]);
+                vector vi(P_[i].v), oi(P_[i].omega), vj(P_[j].v), oj(P_[j].omega);
                 if
                 (
                     !kernel_.collide
@@ -424,22 +444,22 @@ void Foam::DSMCCollision<CloudType>::collide()
 
                 // The lighter parcel always, the heavier one with
                 // probability w_light/w_heavy
-                const scalar pi_ = w_[j]/wPair;
-                const scalar pj_ = w_[i]/wPair;
+                const scalar pi_ = P_[j].w/wPair;
+                const scalar pj_ = P_[i].w/wPair;
                 const scalar u = rnd.sample01();
                 if (pi_ >= 1 || u < pi_)
                 {
-                    v_[i] = vi;
-                    omega_[i] = oi;
+                    P_[i].v = vi;
+                    P_[i].omega = oi;
                     touched_[i] = 1;
-                    realColl += w_[i];
+                    realColl += P_[i].w;
                 }
                 if (pj_ >= 1 || u < pj_)
                 {
-                    v_[j] = vj;
-                    omega_[j] = oj;
+                    P_[j].v = vj;
+                    P_[j].omega = oj;
                     touched_[j] = 1;
-                    realColl += w_[j];
+                    realColl += P_[j].w;
                 }
             }
         }
@@ -456,16 +476,13 @@ void Foam::DSMCCollision<CloudType>::collide()
     {
         if (touched_[k])
         {
-            parcels_[k]->U() = v_[k];
-            parcels_[k]->omega() = omega_[k];
+            parcelType& p = *parcels_[src_[k]];
+            p.U() = P_[k].v;
+            p.omega() = P_[k].omega;
         }
     }
 
-    collideTime_ +=
-        std::chrono::duration<double>
-        (
-            std::chrono::steady_clock::now() - start
-        ).count();
+    collideTime_ += threadCpuTime() - start;
     parcelSteps_ += nP;
     nCollisionsTotal_ += nCollStep;
     ++nSteps_;

@@ -46,7 +46,8 @@ Description
             \frac{\max(w_i, w_j)}{w_{max}}
     \f]
 
-    and the contact normal is drawn for a hard-sphere collision
+    (a candidate above the majorant raises it, see below) and the contact
+    normal is drawn for a hard-sphere collision
     (roughSphereCollision::sampleContactNormal).  On acceptance parcel i is
     updated with probability w_j/max(w_i, w_j) and parcel j with
     w_i/max(w_i, w_j): the lighter parcel always, the heavier one sometimes
@@ -55,10 +56,13 @@ Description
     real gas.
 
     What is conserved: with equal weights in a cell (the usual case: one
-    weight per injection) both parcels are updated and linear momentum
-    sum(w m v) and angular momentum are conserved to round-off, energy
-    exactly for elastic collisions (a_pn = 1, |a_pt| = 1).  With unequal
-    weights they are conserved in expectation only: with the impulse P on
+    weight per injection) both parcels are updated, the linear momentum
+    sum(w m v) is conserved to round-off and the energy too for elastic
+    collisions (a_pn = 1, |a_pt| = 1).  (The pair's angular momentum about
+    its contact point is conserved by the kernel; the DSMC partners are
+    anywhere in the cell, so the total, orbital plus spin, is not, as in
+    any DSMC.)  With unequal weights momentum and energy are conserved in
+    expectation only: with the impulse P on
     j, the lighter parcel (weight w_s) changes sum(w m v) by w_s P and the
     heavier one (w_l) by -w_l P with probability w_s/w_l, so the expected
     change is zero and the total momentum does a zero-mean random walk.
@@ -76,9 +80,12 @@ Description
     Decomposed runs use the local cell labels: statistically, not bitwise,
     the serial run.  Collisions are cell-local, so they work decomposed.
 
-    Cost: one counting sort of the parcels by cell per step into packed
-    arrays (v, Omega, r, m, w), the cells' collisions on those, and the
-    changed velocities written back; no per-cell lists.
+    Cost: one pass over the cloud per step gathers (v, Omega, r, m, w) in
+    cloud order, a counting sort by cell packs them cell by cell, the cells'
+    collisions work on that packed array and the changed velocities are
+    written back; no per-cell lists, nothing reallocated once the arrays
+    have grown to the cloud's size.  About 60 ns per parcel-step at 10^5
+    parcels, independent of the parcels per cell (benchmarks/collisions).
 
     Output at write times (volScalarFields, averages since the last write):
       - dsmcCollisions: accepted collisions per cell per step;
@@ -192,6 +199,17 @@ public:
     };
 
 
+    //- What the collisions need of a parcel, packed
+    struct packedParcel
+    {
+        vector v;
+        vector omega;
+        scalar r;
+        scalar m;
+        scalar w;
+    };
+
+
 private:
 
     // Private Data
@@ -222,16 +240,24 @@ private:
         //- Mean collisions per real particle since the start (global)
         scalar collisionsPerParticle_;
 
-        // Work arrays of the sorted parcels (capacity kept between steps)
-        labelList cellStart_;
-        labelList cursor_;
-        List<parcelType*> parcels_;
-        List<vector> v_;
-        List<vector> omega_;
-        List<scalar> r_;
-        List<scalar> m_;
-        List<scalar> w_;
-        List<char> touched_;
+        // Work arrays (capacity kept between steps)
+
+            //- Start of each cell's parcels in P_ (nCells + 1)
+            labelList cellStart_;
+            labelList cursor_;
+
+            //- The parcels in cloud order, and their cells
+            List<parcelType*> parcels_;
+            labelList cellOf_;
+
+            //- Packed data in cloud order
+            List<packedParcel> raw_;
+
+            //- Packed data sorted by cell, the cloud-order index of each,
+            //  and whether it changed
+            List<packedParcel> P_;
+            labelList src_;
+            List<char> touched_;
 
         // Cost accounting
         scalar collideTime_;

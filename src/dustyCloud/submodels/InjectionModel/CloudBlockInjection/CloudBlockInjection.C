@@ -122,6 +122,35 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::label Foam::CloudBlockInjection<CloudType>::findCell
+(
+    const point& x,
+    const label seedCell
+) const
+{
+    const fvMesh& mesh = this->owner().mesh();
+    if (!mesh.bounds().contains(x))
+    {
+        return -1;
+    }
+    if (!search_.valid())
+    {
+        search_.reset(new meshSearch(mesh));
+    }
+    label celli = -1;
+    if (seedCell >= 0)
+    {
+        celli = search_->findCell(x, seedCell);
+    }
+    if (celli < 0)
+    {
+        celli = search_->findCell(x, -1, true);
+    }
+    return celli;
+}
+
+
+template<class CloudType>
 void Foam::CloudBlockInjection<CloudType>::generate()
 {
     const fvMesh& mesh = this->owner().mesh();
@@ -233,28 +262,13 @@ void Foam::CloudBlockInjection<CloudType>::inject()
     key.sort();
     const labelList& order = key.indices();
 
-    const boundBox& bb = mesh.bounds();
-    const meshSearch search(mesh);
     label seedCell = -1;
     label nFound = 0;
 
     for (const label i : order)
     {
         const point& x = positions_[i];
-        if (!bb.contains(x))
-        {
-            continue;
-        }
-
-        label celli = -1;
-        if (seedCell >= 0)
-        {
-            celli = search.findCell(x, seedCell);
-        }
-        if (celli < 0)
-        {
-            celli = search.findCell(x, -1, true);
-        }
+        const label celli = findCell(x, seedCell);
         if (celli < 0)
         {
             continue;
@@ -289,7 +303,8 @@ void Foam::CloudBlockInjection<CloudType>::inject()
         << 1e6*returnReduce(locateTime_, maxOp<scalar>())/max(nParcels_, 1)
         << " us per parcel)" << endl;
 
-    // The candidates are not needed any more
+    // The candidates and the search are not needed any more
+    search_.clear();
     positions_.clear();
     halfAxes_.clear();
     orientations_.clear();

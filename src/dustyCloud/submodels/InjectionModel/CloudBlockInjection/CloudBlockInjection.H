@@ -65,6 +65,7 @@ SourceFiles
 #include "InjectionModel.H"
 #include "sizeDistribution.H"
 #include "particleShapePopulation.H"
+#include "meshSearch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -110,8 +111,15 @@ protected:
         labelList shapeTypes_;
         scalar nParticle_;
 
+        //- Cell search (walk from a seed cell; its octree built once)
+        mutable autoPtr<meshSearch> search_;
+
 
     // Protected Member Functions
+
+        //- The cell holding x (walk from seedCell if >= 0, octree else);
+        //  -1 if not in this rank's mesh
+        label findCell(const point& x, const label seedCell) const;
 
         //- Draw the candidates, each from its own random stream (seed, i)
         void generate();

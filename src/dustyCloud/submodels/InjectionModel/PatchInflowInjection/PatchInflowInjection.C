@@ -140,7 +140,6 @@ void Foam::PatchInflowInjection<CloudType>::inject()
 
     // Global bounds: along the stream direction, where the mesh starts/ends
     const boundBox globalBb(mesh.points(), true);
-    const boundBox& localBb = mesh.bounds();
     const vector e(normalised(streamVelocity_));
     scalar sMin = GREAT, sMax = -GREAT;
     const tmp<pointField> corners(globalBb.points());
@@ -153,7 +152,6 @@ void Foam::PatchInflowInjection<CloudType>::inject()
     const scalar dt = t0 - this->SOI_;
     const vector shift(streamVelocity_*dt);
 
-    const meshSearch search(mesh);
     label seedCell = -1;
 
     DynamicList<label> found;
@@ -177,18 +175,7 @@ void Foam::PatchInflowInjection<CloudType>::inject()
             continue;
         }
 
-        label celli = -1;
-        if (localBb.contains(x))
-        {
-            if (seedCell >= 0)
-            {
-                celli = search.findCell(x, seedCell);
-            }
-            if (celli < 0)
-            {
-                celli = search.findCell(x, -1, true);
-            }
-        }
+        const label celli = this->findCell(x, seedCell);
         if (celli >= 0)
         {
             seedCell = celli;
