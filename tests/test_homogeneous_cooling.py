@@ -87,6 +87,17 @@ def test_elastic_smooth_collision_frequency(cooling: Path) -> None:
     # 8.5 collisions per particle over the run (omega_c t = 14250/s x 0.6 ms)
     assert d["collisions"][-1] > 8
 
+    # the written field: collisions per particle per second in each cell
+    from foamlib import FoamFieldFile
+
+    last = max((p for p in cooling.iterdir() if p.name.replace(".", "").isdigit()
+                and p.name != "0"), key=lambda p: float(p.name))
+    nu = np.asarray(FoamFieldFile(last / "dsmcCollisionFrequency").internal_field, dtype=float)
+    assert nu.shape == (16,)
+    assert abs(nu.mean() / theory - 1) < 0.02
+    # every cell at the same rate within its own statistical error (~2%)
+    assert np.max(np.abs(nu / theory - 1)) < 0.08
+
 
 @pytest.mark.parametrize(
     "a_pn, a_pt, T_rot0",
