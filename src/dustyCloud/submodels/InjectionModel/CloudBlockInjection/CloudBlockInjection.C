@@ -15,6 +15,7 @@ License
 #include "randomOrientation.H"
 #include "clockTime.H"
 #include "SortableList.H"
+#include "streamSeed.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -170,7 +171,7 @@ void Foam::CloudBlockInjection<CloudType>::generate()
 
     for (label i = 0; i < nParcels_; ++i)
     {
-        Random rnd(label((seed_*2654435761u + i*40503u) % 2147483647u));
+        Random rnd(streamSeed(seed_, i));
         point x
         (
             origin_.x() + length_*rnd.sample01<scalar>(),
