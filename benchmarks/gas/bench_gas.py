@@ -35,6 +35,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -72,11 +73,21 @@ def set_entry(case: Path, file: str, entry: str, value: str) -> None:
 # ----------------------------------------------------------------------------
 
 
-def run_level(level: str, nprocs: int) -> dict:
+def run_level(level: str, nprocs: int, max_minutes: float) -> dict:
+    """Allrun(-parallel) of one level; stopped after ``max_minutes`` (then the last written time counts)."""
     case = fresh_case(f"level-{level}-np{nprocs}")
+    set_entry(case, "system/controlDict", "writeInterval", "1000")
     script = "./Allrun-parallel" if nprocs > 1 else "./Allrun"
     start = time.perf_counter()
-    sh([script, "-level", level], cwd=case)
+    proc = subprocess.Popen([script, "-level", level], cwd=case, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        proc.wait(timeout=60 * max_minutes)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGTERM)  # the script and the solver it started
+        proc.wait()
+        if nprocs > 1:
+            sh(["reconstructPar", "-latestTime"], cwd=case)
     total = time.perf_counter() - start
     s = asdict(summarize(case))
     s.update(level=level, nprocs=nprocs, total_wall_s=total)
@@ -100,18 +111,26 @@ def levels_table(results: list[dict]) -> str:
         for q in QUANTITIES:
             extrap[q] = richardson(*(r[q] for r in results[-3:]))
     lines = [
-        "| level | ranks | cells | iterations | wall time to steady [s] | standoff [mm] | p_stag [Pa] | q_stag [W/m²] | cd |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| level | ranks | cells | iterations | steady | wall time [s] | CPU time [s] | standoff [mm] | p_stag [Pa] | q_stag [W/m²] | cd |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
-        cells = [r["level"], str(r["nprocs"]), str(r["cells"]), str(r["iterations"]), f"{r['wall_time_s']:.0f}"]
+        cells = [
+            r["level"],
+            str(r["nprocs"]),
+            str(r["cells"]),
+            str(r["iterations"]),
+            "yes" if r["converged"] else "no (stopped)",
+            f"{r['wall_time_s']:.0f}",
+            f"{r.get('cpu_time_s', float('nan')):.0f}",
+        ]
         for q, scale, fmt in (("standoff_m", 1e3, ".3f"), ("p_stag_Pa", 1, ".0f"), ("q_stag_W_m2", 1, ".0f"), ("cd", 1, ".4f")):
             err = (r[q] - finest[q]) / abs(finest[q]) * 100
             tail = "" if r is finest else f" ({err:+.2f}%)"
             cells.append(f"{r[q] * scale:{fmt}}{tail}")
         lines.append("| " + " | ".join(cells) + " |")
     if any(extrap.values()):
-        row = ["Richardson (3 finest)", "", "", "", ""]
+        row = ["Richardson (3 finest)", "", "", "", "", "", ""]
         for q, scale, fmt in (("standoff_m", 1e3, ".3f"), ("p_stag_Pa", 1, ".0f"), ("q_stag_W_m2", 1, ".0f"), ("cd", 1, ".4f")):
             e = extrap[q]
             if e is None:
@@ -256,27 +275,31 @@ def lts_table(r: dict) -> str:
         f"Mesh: level {r['level']}, first cell {r['first_cell']} D/sqrt(Re_D), {r['cells']} cells; "
         "to 1%: first written step after which standoff and q_stag stay within 1% of the LTS steady answer.",
         "",
-        "| run | steps to 1% | wall time to 1% [s] | steps run | wall time run [s] | standoff [mm] | q_stag [W/m²] |",
-        "|---|---|---|---|---|---|---|",
+        "| run | steps to 1% | CPU [s] to 1% | wall [s] to 1% | steps run | CPU [s] run | standoff [mm] | q_stag [W/m²] |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     hit = r["lts_to_1pct"]
+
+    def cols(h: dict | None) -> str:
+        return f"{h['iterations']} | {h['cpu_time_s']:.0f} | {h['wall_time_s']:.0f}" if h else "not reached | - | -"
+
     lines.append(
-        f"| LTS (maxCo 0.2, auto stop) | {hit['iterations'] if hit else '-'} | {hit['wall_time_s'] if hit else '-'} | "
-        f"{ref['iterations']} | {ref['wall_time_s']:.0f} | {ref['standoff_m'] * 1e3:.3f} | {ref['q_stag_W_m2']:.0f} |"
+        f"| LTS (localEuler, Co 0.2, auto stop) | {cols(hit)} | {ref['iterations']} | {ref['cpu_time_s']:.0f} | "
+        f"{ref['standoff_m'] * 1e3:.3f} | {ref['q_stag_W_m2']:.0f} |"
     )
     g, last = r["global_to_1pct"], r["global_last"]
     if last:
         lines.append(
-            f"| global (Euler, maxCo 0.5) | {g['iterations'] if g else 'not reached'} | {g['wall_time_s'] if g else '-'} | "
-            f"{last['iterations']} | {last['wall_time_s']:.0f} | {last['standoff_m'] * 1e3:.3f} | {last['q_stag_W_m2']:.0f} |"
+            f"| global (Euler, maxCo 0.5) | {cols(g)} | {last['iterations']} | {last['cpu_time_s']:.0f} | "
+            f"{last['standoff_m'] * 1e3:.3f} | {last['q_stag_W_m2']:.0f} |"
         )
     if hit and g:
-        lines += ["", f"Speed-up of LTS to the same answer: {g['wall_time_s'] / hit['wall_time_s']:.1f}x"]
+        lines += ["", f"Speed-up of LTS to the same answer (CPU time): {g['cpu_time_s'] / hit['cpu_time_s']:.1f}x"]
     elif hit and last:
         lines += [
             "",
-            f"Global time stepping did not reach the answer in {last['wall_time_s']:.0f} s: "
-            f"speed-up > {last['wall_time_s'] / hit['wall_time_s']:.1f}x",
+            f"Global time stepping had not reached the answer after {last['cpu_time_s']:.0f} CPU s: "
+            f"speed-up > {last['cpu_time_s'] / hit['cpu_time_s']:.1f}x",
         ]
     return "\n".join(lines)
 
@@ -301,6 +324,7 @@ def main() -> None:
     p = sub.add_parser("levels")
     p.add_argument("-levels", nargs="+", default=["xcoarse", "coarse", "medium"])
     p.add_argument("-np", type=int, default=1)
+    p.add_argument("-max-minutes", type=float, default=60)
     p = sub.add_parser("paper-cost")
     p.add_argument("-iterations", type=int, default=30)
     p = sub.add_parser("lts-vs-global")
@@ -315,7 +339,7 @@ def main() -> None:
     if args.cmd == "levels":
         old = {(r["level"], r["nprocs"]): r for r in (load("levels") or [])}
         for level in args.levels:
-            old[(level, args.np)] = run_level(level, args.np)
+            old[(level, args.np)] = run_level(level, args.np, args.max_minutes)
             save("levels", list(old.values()))
     elif args.cmd == "paper-cost":
         save("paper-cost", paper_cost(args.iterations))

@@ -79,8 +79,8 @@ def check_case(case: Path) -> FreeStream:
 
 def read_boundary(boundary: Path) -> dict[str, dict[str, object]]:
     """Patches of a polyMesh/boundary file: name -> {type, nFaces, startFace}."""
-    text = boundary.read_text()
-    body = text[text.index("(", text.index("FoamFile") + text[text.index("FoamFile"):].index("}")) + 1 :]
+    text = re.sub(r"FoamFile\s*\{[^}]*\}", "", boundary.read_text())
+    body = text[text.index("(") + 1 :]
     patches: dict[str, dict[str, object]] = {}
     for name, content in re.findall(r"(\w+)\s*\{([^}]*)\}", body):
         entries = dict(re.findall(r"(\w+)\s+([^;]+);", content))
@@ -176,6 +176,7 @@ class GasSummary:
     cells: int
     iterations: int
     wall_time_s: float
+    cpu_time_s: float
     converged: bool
     time: str
     mach: float
@@ -223,7 +224,7 @@ def summarize(case: Path, time: str | None = None, log: Path | None = None) -> G
 
     standoff = stagnation_line_standoff(fs, C, p)
     cd = _cd_at(case, float(time))
-    iterations, wall_time, converged = _log_facts(log or case / "log.rhoCentralFoam", float(time))
+    iterations, wall_time, cpu_time, converged = _log_facts(log or case / "log.rhoCentralFoam", float(time))
     return GasSummary(
         standoff_m=standoff,
         p_stag_Pa=p_stag,
@@ -232,6 +233,7 @@ def summarize(case: Path, time: str | None = None, log: Path | None = None) -> G
         cells=len(C),
         iterations=iterations,
         wall_time_s=wall_time,
+        cpu_time_s=cpu_time,
         converged=converged,
         time=time,
         mach=fs.mach,
@@ -293,12 +295,12 @@ def _cd_at(case: Path, time: float) -> float:
     return value
 
 
-def _log_facts(log: Path, time: float) -> tuple[int, float, bool]:
-    """Steps and wall-clock seconds to ``time``, and whether runTimeControl stopped the run."""
+def _log_facts(log: Path, time: float) -> tuple[int, float, float, bool]:
+    """Steps, wall-clock and CPU seconds (master) to ``time``; whether runTimeControl stopped the run."""
     if not log.is_file():
         raise GasCaseError(f"no solver log {log}")
     text = log.read_text()
-    steps, clock, current = 0, None, None
+    steps, clock, cpu, current = 0, None, 0.0, None
     for line in text.splitlines():
         if line.startswith("Time = "):
             current = float(line.split()[2])
@@ -307,9 +309,10 @@ def _log_facts(log: Path, time: float) -> tuple[int, float, bool]:
             steps += 1
         elif "ClockTime =" in line and current is not None:
             clock = float(re.search(r"ClockTime = (\S+)", line).group(1))
+            cpu = float(re.search(r"ExecutionTime = (\S+)", line).group(1))
     if clock is None:
         raise GasCaseError(f"{log}: no time steps")
-    return steps, clock, "condition satisfied" in text
+    return steps, clock, cpu, "condition satisfied" in text
 
 
 def write_summary(case: Path, time: str | None = None) -> GasSummary:

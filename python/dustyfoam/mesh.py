@@ -25,6 +25,11 @@ contour node, uniform in angle):
 ``n_contour`` cells lie along the contour from the stagnation point to the widest
 section (each half). The mesh is mirror-symmetric about y = 0 node by node.
 
+Levels: ``xcoarse``, ``coarse`` (the default) and ``medium`` refine by 2 in
+every direction (for Richardson extrapolation); ``paper`` is the paper's mesh
+(~250 000 cells in the shock layer, 1000 along the contour to the widest
+section, ~15 across the stagnation-point boundary layer).
+
 Usage::
 
     dustyfoam-mesh [-case DIR] [-level coarse|medium|paper] [-first-cell F] [-growth G] [-o FILE]
@@ -42,6 +47,7 @@ import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+import gmsh
 import numpy as np
 from scipy.optimize import brentq
 
@@ -182,8 +188,6 @@ def cell_count(lev: MeshLevel, layout: RayLayout) -> int:
 
 def build(fs: FreeStream, lev: MeshLevel, dom: Domain, msh: Path) -> int:
     """Generate the mesh with gmsh and write MSH 2.2 to ``msh``; return the cell count."""
-    import gmsh
-
     layout = ray_layout(fs, lev, dom)
     z0 = -0.5 * dom.span
     gmsh.initialize(["-noenv"], readConfigFiles=False)
@@ -204,7 +208,7 @@ def build(fs: FreeStream, lev: MeshLevel, dom: Domain, msh: Path) -> int:
         gmsh.option.setNumber("Mesh.Binary", 0)
         msh.parent.mkdir(parents=True, exist_ok=True)
         gmsh.write(str(msh))
-        n_cells = sum(len(t) for t in gmsh.model.mesh.getElementsByType(5)[0:1])  # 5 = hexahedron
+        n_cells = len(gmsh.model.mesh.getElementsByType(5)[0])  # 5: 8-node hexahedron
     finally:
         gmsh.finalize()
     expected = cell_count(lev, layout)
@@ -215,7 +219,7 @@ def build(fs: FreeStream, lev: MeshLevel, dom: Domain, msh: Path) -> int:
 
 def _axis_lines(layout: RayLayout, lev: MeshLevel, z0: float) -> dict[str, list[int]]:
     """Points and radial lines on the stagnation line, shared by both halves."""
-    geo = __import__("gmsh").model.geo
+    geo = gmsh.model.geo
     ts = [0.0, layout.t_bl[0], layout.t_shock[0], 1.0]
     pts = [geo.addPoint(*_on_ray(layout, 0, t), z0) for t in ts]
     lines = [geo.addLine(pts[i], pts[i + 1]) for i in range(3)]
@@ -229,7 +233,7 @@ def _on_ray(layout: RayLayout, i: int, t: float) -> tuple[float, float]:
 
 
 def _set_radial(lines: list[int], lev: MeshLevel, layout: RayLayout) -> None:
-    mesh = __import__("gmsh").model.geo.mesh
+    mesh = gmsh.model.geo.mesh
     mesh.setTransfiniteCurve(lines[0], layout.n_bl + 1, "Progression", lev.growth)
     mesh.setTransfiniteCurve(lines[1], lev.n_shock + 1)
     mesh.setTransfiniteCurve(lines[2], lev.n_free + 1, "Progression", layout.growth_free)
@@ -250,8 +254,6 @@ def _half(
     Each contour-wise block edge is a polyline through the nodes on the rays,
     so every node sits on its radial ray (orthogonal cells at the wall).
     """
-    import gmsh
-
     geo = gmsh.model.geo
     ts = [np.zeros_like(layout.t_bl), layout.t_bl, layout.t_shock, np.ones_like(layout.t_bl)]
 
