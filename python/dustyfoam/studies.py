@@ -1,0 +1,299 @@
+"""The figure studies of the cylinder case (Figs. 9-12, a Stokes-number sweep).
+
+Each scenario is a copy of ``tutorials/cylinderM3/particles`` with entries of
+``constant/cloudParameters`` changed, run on the frozen gas of a gas case.
+
+``python -m dustyfoam.studies [--gas DIR] [--out DIR] [--parcels N] [study ...]``
+
+Studies: ``fig9`` (shapes without/with collisions, alpha 1e-3), ``fig10``
+(Delta E/E(theta), spheres and prisms, without/with collisions),
+``dilute`` (alpha 1e-4, collisions on/off), ``fig11`` (the lognormal laws),
+``fig12`` (monosized vs polydisperse prisms), ``stokes`` (1-10 um spheres).
+Each writes its PNGs and a ``<study>.json`` of numbers under ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from dustyfoam.foamrun import PROJECT_DIR  # noqa: E402
+from dustyfoam.particles import read_counters, read_wall_statistics, time_dirs  # noqa: E402
+
+PARTICLES = PROJECT_DIR / "tutorials" / "cylinderM3" / "particles"
+
+SHAPES = {
+    "sphere": "{ sphere 1; }",
+    "ellipsoid": "{ ellipsoid 1; }",
+    "cutPrism": "{ cutPrism 1; }",
+    "prism": "{ prism 1; }",
+}
+
+
+@dataclass
+class Scenario:
+    """A particle run: a name and the cloudParameters entries it changes."""
+
+    name: str
+    entries: dict[str, str] = field(default_factory=dict)
+    end_time: float | None = None
+    write_interval: float | None = None
+
+
+def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
+    """Copy the particle tutorial to ``out/<name>``, set the entries, run it."""
+    case = out / s.name
+    if (case / "postProcessing" / "particleSummary.json").is_file():
+        return case  # done before
+    if case.exists():
+        shutil.rmtree(case)
+    shutil.copytree(
+        PARTICLES, case,
+        ignore=shutil.ignore_patterns("log.*", "processor*", "postProcessing", "[0-9]*"),
+    )
+    entries = {"gasCase": f'"{gas}"', "nParcels": str(parcels), **s.entries}
+    for key, value in entries.items():
+        _foam(["foamDictionary", "constant/cloudParameters", "-entry", key, "-set", value], case)
+    if s.end_time is not None:
+        _foam(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", f"{s.end_time}"], case)
+    if s.write_interval is not None:
+        _foam(["foamDictionary", "system/controlDict", "-entry", "writeInterval", "-set",
+               f"{s.write_interval}"], case)
+    start = time.perf_counter()
+    _foam(["./Allrun"], case)
+    (case / "postProcessing" / "wallTime.txt").write_text(f"{time.perf_counter() - start:.2f}\n")
+    return case
+
+
+def _foam(args: list[str], cwd: Path) -> None:
+    proc = subprocess.run(args, cwd=cwd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(args)} failed in {cwd}:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
+
+
+def upstream_reach(case: Path, radius: float = 0.01) -> np.ndarray:
+    """Per rebounded parcel, its largest distance upstream of the cylinder's
+    front (x = -R) over the written times [m]."""
+    import pyvista as pv
+
+    foam = case / "case.foam"
+    foam.touch()
+    reader = pv.OpenFOAMReader(str(foam))
+    reach: dict[tuple[int, int], float] = {}
+    for t in reader.time_values:
+        if t <= 0:
+            continue
+        reader.set_active_time_value(t)
+        data = reader.read()
+        if "lagrangian" not in data.keys() or data["lagrangian"].n_blocks == 0:
+            continue
+        cloud = data["lagrangian"][0]
+        if cloud is None or cloud.n_points == 0:
+            continue
+        imp = np.asarray(cloud.point_data["nImpacts"])
+        ids = np.asarray(cloud.point_data["origId"])
+        procs = np.asarray(cloud.point_data["origProcId"])
+        d = -radius - np.asarray(cloud.points)[:, 0]
+        for k in np.nonzero(imp > 0)[0]:
+            key = (int(procs[k]), int(ids[k]))
+            reach[key] = max(reach.get(key, 0.0), float(d[k]))
+    return np.array(sorted(reach.values()))
+
+
+def reach_numbers(case: Path) -> dict[str, float]:
+    r = upstream_reach(case)
+    if len(r) == 0:
+        return {"rebounded": 0, "max_mm": 0.0, "p95_mm": 0.0, "mean_mm": 0.0}
+    return {
+        "rebounded": int(len(r)),
+        "max_mm": 1e3 * float(r.max()),
+        "p95_mm": 1e3 * float(np.percentile(r, 95)),
+        "mean_mm": 1e3 * float(r.mean()),
+    }
+
+
+def energy_loss(case: Path, theta_max: float = 30.0) -> tuple[float, float]:
+    """Impact-weighted mean Delta E/E over theta <= theta_max, and its standard error."""
+    b = read_wall_statistics(case)
+    ok = (b.theta_deg <= theta_max) & (b.parcels > 0)
+    w = b.parcels[ok]
+    mean = float((w * b.mean_dE_over_E[ok]).sum() / w.sum())
+    se = float(np.sqrt(((w * b.stderr_dE_over_E[ok]) ** 2).sum()) / w.sum())
+    return mean, se
+
+
+def plot_energy_loss(cases: dict[str, Path], out: Path, title: str) -> None:
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for label, case in cases.items():
+        b = read_wall_statistics(case)
+        ok = (b.parcels > 0) & (b.theta_deg <= 90)
+        ax.errorbar(b.theta_deg[ok], b.mean_dE_over_E[ok], yerr=b.stderr_dE_over_E[ok],
+                    marker="o", ms=3, capsize=2, label=label)
+    ax.set_xlabel(r"$\theta$ [deg]")
+    ax.set_ylabel(r"$\Delta E/E$")
+    ax.set_title(title)
+    ax.set_xlim(0, 90)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def study_fig9(gas: Path, out: Path, parcels: int, collisions: bool = True) -> dict[str, object]:
+    from dustyfoam.pictures import mach_particles_plot
+
+    result: dict[str, object] = {}
+    models = ["none", "dsmc"] if collisions else ["none"]
+    for coll in models:
+        for shape, fractions in SHAPES.items():
+            s = Scenario(f"fig9_{shape}_{coll}", {
+                "shapeFractions": fractions, "volumeFraction": "1e-3",
+                "collisionModel": coll,
+            }, write_interval=2e-5)
+            case = run_scenario(s, gas, out, parcels)
+            png = mach_particles_plot(case, out=out / f"fig9_{shape}_{coll}.png")
+            result[s.name] = {"picture": str(png), **reach_numbers(case),
+                              "contacts": float(json.loads((case / "postProcessing" / "particleSummary.json")
+                                                           .read_text())["mean_contacts"])}
+    return result
+
+
+def study_fig10(gas: Path, out: Path, parcels: int, alpha: str = "1e-3", tag: str = "fig10") -> dict[str, object]:
+    cases = {}
+    result: dict[str, object] = {}
+    for shape in ("sphere", "prism"):
+        for coll in ("none", "dsmc"):
+            s = Scenario(f"{tag}_{shape}_{coll}", {
+                "shapeFractions": SHAPES[shape], "volumeFraction": alpha, "collisionModel": coll,
+            })
+            case = run_scenario(s, gas, out, parcels)
+            label = f"{shape}, {'with' if coll == 'dsmc' else 'without'} p-p collisions"
+            cases[label] = case
+            m, se = energy_loss(case)
+            result[s.name] = {"dE_over_E_theta_le_30": m, "stderr": se}
+    plot_energy_loss(cases, out / f"{tag}.png", rf"$\alpha_{{p\infty}}$ = {alpha}")
+    return result
+
+
+def study_fig11(out: Path) -> dict[str, object]:
+    d = np.linspace(0.05, 40, 800)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for sigma in (1.2, 1.728):
+        s = math.log(sigma)
+        dg = 10.0 * math.exp(s * s)
+        g = np.exp(-((np.log(d) - math.log(dg)) / (math.sqrt(2) * s)) ** 2) / (math.sqrt(2 * math.pi) * d * s)
+        ax.plot(d, g, label=rf"$\sigma$ = {sigma}, $d_{{pm}}$ = 10 $\mu$m")
+    ax.set_xlabel(r"$d_p$ [$\mu$m]")
+    ax.set_ylabel(r"$g_\infty$ [1/$\mu$m]")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "fig11.png", dpi=120)
+    plt.close(fig)
+    return {"picture": str(out / "fig11.png")}
+
+
+def study_fig12(gas: Path, out: Path, parcels: int) -> dict[str, object]:
+    from dustyfoam.pictures import mach_particles_plot
+
+    result: dict[str, object] = {}
+    cases = {}
+    for name, size in (
+        ("mono", "{ type fixed; d 10e-6; }"),
+        ("sigma1.2", "{ type lognormal; mostProbable 10e-6; sigma 1.2; minD 1e-7; maxD 1e-4; }"),
+        ("sigma1.728", "{ type lognormal; mostProbable 10e-6; sigma 1.728; minD 1e-7; maxD 1e-4; }"),
+    ):
+        s = Scenario(f"fig12_prism_{name}", {"shapeFractions": SHAPES["prism"], "sizeDistribution": size},
+                     write_interval=2e-5)
+        case = run_scenario(s, gas, out, parcels)
+        cases[name] = case
+        png = mach_particles_plot(case, out=out / f"fig12_{name}.png")
+        m, se = energy_loss(case)
+        result[s.name] = {"picture": str(png), "dE_over_E_theta_le_30": m, "stderr": se, **reach_numbers(case)}
+    plot_energy_loss(cases, out / "fig12_energy_loss.png", "prisms: monosized vs polydisperse")
+    return result
+
+
+def study_stokes(gas: Path, out: Path, parcels: int) -> dict[str, object]:
+    result: dict[str, object] = {}
+    rows = []
+    mu_inf, rho_p, v_inf, D = 5.755e-6, 2650.0, 600.0, 0.02
+    for d_um in (1, 2, 3, 5, 10):
+        s = Scenario(f"stokes_{d_um}um", {"sizeDistribution": f"{{ type fixed; d {d_um}e-6; }}",
+                                          "wallInteraction": "sphereRebound"})
+        case = run_scenario(s, gas, out, parcels)
+        c = read_counters(case / "log.dustyParcelFoam")
+        b = read_wall_statistics(case)
+        w = b.particles
+        stk = rho_p * (d_um * 1e-6) ** 2 * v_inf / (18 * mu_inf * D)
+        # impacts per parcel that could hit: those inside the cylinder's shadow
+        frac = float(b.parcels.sum()) / max(c["injected"], 1)
+        angle = float((w * b.mean_impact_angle_deg).sum() / w.sum()) if w.sum() > 0 else 0.0
+        de = float((w * b.mean_dE_over_E).sum() / w.sum()) if w.sum() > 0 else 0.0
+        rows.append((d_um, stk, frac, angle, de))
+        result[s.name] = {"Stk": stk, "impacts_per_parcel": frac, "mean_impact_angle_deg": angle,
+                          "mean_dE_over_E": de}
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4))
+    arr = np.array(rows)
+    for ax, k, label in zip(axes, (2, 3, 4), ("impacts per parcel", "mean impact angle [deg]", r"mean $\Delta E/E$")):
+        ax.semilogx(arr[:, 1], arr[:, k], "o-")
+        ax.set_xlabel("Stk")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "stokes.png", dpi=120)
+    plt.close(fig)
+    return result
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m dustyfoam.studies")
+    parser.add_argument("studies", nargs="*", default=["fig9", "fig10", "dilute", "fig11", "fig12", "stokes"])
+    parser.add_argument("--gas", type=Path, default=PARTICLES.parent / "gas")
+    parser.add_argument("--out", type=Path, default=PARTICLES.parent / "studies")
+    parser.add_argument("--parcels", type=int, default=4000)
+    parser.add_argument("--no-collisions", action="store_true", help="skip the dsmc scenarios")
+    args = parser.parse_args(argv)
+    gas = args.gas.resolve()
+    if not time_dirs(gas)[1:]:
+        raise SystemExit(f"no gas solution in {gas}: run its Allrun first")
+    out = args.out.resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    for name in args.studies:
+        start = time.perf_counter()
+        if name == "fig9":
+            res = study_fig9(gas, out, args.parcels, not args.no_collisions)
+        elif name == "fig10":
+            res = study_fig10(gas, out, args.parcels)
+        elif name == "dilute":
+            res = study_fig10(gas, out, args.parcels, alpha="1e-4", tag="dilute")
+        elif name == "fig11":
+            res = study_fig11(out)
+        elif name == "fig12":
+            res = study_fig12(gas, out, args.parcels)
+        elif name == "stokes":
+            res = study_stokes(gas, out, args.parcels)
+        else:
+            raise SystemExit(f"unknown study {name}")
+        res["wall_time_s"] = round(time.perf_counter() - start, 1)
+        (out / f"{name}.json").write_text(json.dumps(res, indent=2) + "\n")
+        print(f"{name}: {res['wall_time_s']} s -> {out}/{name}.json")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
