@@ -155,7 +155,7 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     seed_(0),
     resetInterval_
     (
-        this->coeffDict().template getOrDefault<label>("resetInterval", 10)
+        this->coeffDict().template getOrDefault<label>("resetInterval", 1)
     ),
     writeTemperature_
     (

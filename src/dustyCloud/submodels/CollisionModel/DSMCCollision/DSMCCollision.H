@@ -67,11 +67,16 @@ Description
     heavier one (w_l) by -w_l P with probability w_s/w_l, so the expected
     change is zero and the total momentum does a zero-mean random walk.
 
-    (sigma g)_max of a cell is adaptive (Bird): raised to sigma g whenever a
-    candidate exceeds it; set, when unset and every resetInterval steps, to
-    the cell's strict bound pi (2 r_max)^2 2 max_k |v_k - <v>| (every pair's
-    sigma g is below it).  It is written as the field dsmcSigmaGMax at write
-    times and read back at a restart.
+    The majorant (sigma g)_max of a cell: every resetInterval steps (by
+    default every step) and whenever unset, the cell's strict bound
+    pi (2 r_max)^2 2 max_k |v_k - <v>| (above every pair's sigma g, so the
+    collision rate is never under-sampled, e.g. when fast rebounded parcels
+    enter a cell of slow ones); between those steps it is Bird's adaptive
+    one: raised to sigma g whenever a candidate exceeds it.  The strict
+    bound costs one pass over the cell's parcels; its extra rejected
+    candidates cost little (a candidate is ~10 ns).  The majorant is
+    written as the field dsmcSigmaGMax at write times and read back at a
+    restart.
 
     Random numbers: a counter-based hash (splitmix64) of (seed, time index,
     cell, draw number), no generator state: a run is reproducible, and a
@@ -117,8 +122,9 @@ Usage
         apn             0.5;    // normal restitution a_pn, [0, 1]
         apt             0.9;    // tangential restitution a_pt, [-1, 1]
         seed            1;      // random stream, >= 0
-        resetInterval   10;     // steps between strict (sigma g)_max
-                                // bounds; 0: only when unset
+        resetInterval   1;      // steps between strict (sigma g)_max
+                                // bounds (adaptive between); 0: only
+                                // when unset
         writeGranularTemperature false;
         temperatureInterval 1;  // steps between csv rows
     }
@@ -129,7 +135,7 @@ Usage
         apn             | normal restitution, [0, 1]         | no  | 0.5
         apt             | tangential restitution, [-1, 1]    | no  | 0.9
         seed            | random stream, >= 0                | no  | 1
-        resetInterval   | steps between strict bounds, >= 0  | no  | 10
+        resetInterval   | steps between strict bounds, >= 0  | no  | 1
         writeGranularTemperature | csv of T_tr, T_rot        | no  | false
         temperatureInterval | steps between rows, >= 1       | no  | 1
     \endtable
