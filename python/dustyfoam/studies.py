@@ -72,7 +72,7 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
         _foam(["foamDictionary", "system/controlDict", "-entry", "writeInterval", "-set",
                f"{s.write_interval}"], case)
     start = time.perf_counter()
-    _foam(["./Allrun"], case)
+    _foam(["./Allrun", "-no-pictures"], case)
     (case / "postProcessing" / "wallTime.txt").write_text(f"{time.perf_counter() - start:.2f}\n")
     return case
 
