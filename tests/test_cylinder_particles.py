@@ -60,6 +60,8 @@ def sphere_energy_loss(speed: float, alpha_deg: float) -> float:
 def test_spheres_accounted_for_and_energy_loss(cylinder: Path) -> None:
     set_cloud(cylinder, wallInteraction="sphereRebound")
     run(["./Allrun"], cwd=cylinder)
+    pictures = sorted((cylinder / "postProcessing" / "pictures").glob("*.png"))
+    assert len(pictures) == 2 and all(p.stat().st_size > 10_000 for p in pictures)
     c = P.read_counters(cylinder / "log.dustyParcelFoam")
     assert c["injected"] == 1500 and c["lost"] == 0 and c["in_flight"] == 0
     assert c["escaped"] + c["deposited"] == c["injected"]
@@ -78,16 +80,31 @@ def test_spheres_accounted_for_and_energy_loss(cylinder: Path) -> None:
     assert np.all(bins.mean_contacts[bins.parcels > 0] == 1)
 
 
+def test_cell_point_interpolation_close_to_cell_values(cylinder: Path, tmp_path: Path) -> None:
+    other = tmp_path / "cellPoint"
+    shutil.copytree(cylinder, other)
+    set_cloud(other, interpolation="cellPoint")
+    run(["./Allrun", "-no-pictures"], cwd=cylinder)
+    run(["./Allrun", "-no-pictures"], cwd=other)
+    assert "interpolation cellPoint" in (other / "log.dustyParcelFoam").read_text()
+    a = P.read_wall_statistics(cylinder)
+    b = P.read_wall_statistics(other)
+    assert P.read_counters(other / "log.dustyParcelFoam")["lost"] == 0
+    # 10 um spheres barely feel the gas: the same impacts within a few per cent
+    assert b.mean_dE_over_E[0] == pytest.approx(a.mean_dE_over_E[0], rel=0.03)
+    assert b.parcels.sum() == pytest.approx(a.parcels.sum(), rel=0.03)
+
+
 def test_restart_equals_uninterrupted_run(cylinder: Path, tmp_path: Path) -> None:
     set_cloud(cylinder, shapeFractions="{ prism 1; }")
     run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "3e-4"], cwd=cylinder)
     restart = tmp_path / "restart"
     shutil.copytree(cylinder, restart)
-    run(["./Allrun"], cwd=cylinder)
+    run(["./Allrun", "-no-pictures"], cwd=cylinder)
 
     # the same run stopped at 2e-4, then continued from its last time
     run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "2e-4"], cwd=restart)
-    run(["./Allrun"], cwd=restart)
+    run(["./Allrun", "-no-pictures"], cwd=restart)
     run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "3e-4"], cwd=restart)
     run(["dustyParcelFoam"], cwd=restart, log="dustyParcelFoam.restart")
 
@@ -106,8 +123,8 @@ def test_serial_and_parallel_alike(cylinder: Path, tmp_path: Path) -> None:
     set_cloud(cylinder, shapeFractions="{ prism 1; }")
     parallel = tmp_path / "parallel"
     shutil.copytree(cylinder, parallel)
-    run(["./Allrun"], cwd=cylinder)
-    run(["./Allrun-parallel"], cwd=parallel)
+    run(["./Allrun", "-no-pictures"], cwd=cylinder)
+    run(["./Allrun-parallel", "-no-pictures"], cwd=parallel)
     s = P.read_counters(cylinder / "log.dustyParcelFoam")
     p = P.read_counters(parallel / "log.dustyParcelFoam")
     assert p["injected"] == s["injected"] and p["lost"] == 0
