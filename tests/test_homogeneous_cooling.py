@@ -200,9 +200,13 @@ def test_restart_continues_exactly(cooling: Path, tmp_path: Path) -> None:
         assert np.array_equal(d[key], d_whole[key]), key
 
 
-def test_bad_restitution_is_reported(cooling: Path) -> None:
-    set_entries(cooling, a_pn="1.5")
+@pytest.mark.parametrize(
+    "entry, value, name",
+    [("a_pn", "1.5", "apn"), ("a_pt", "-1.2", "apt"), ("weightSpread", "1", "weightSpread")],
+)
+def test_bad_entries_are_reported(cooling: Path, entry: str, value: str, name: str) -> None:
+    set_entries(cooling, **{entry: value})
     with pytest.raises(subprocess.CalledProcessError):
         run(["./Allrun"], cwd=cooling)
     log = (cooling / "log.dustyParcelFoam").read_text()
-    assert "apn" in log and "1.5" in log
+    assert "FOAM FATAL IO ERROR" in log and name in log and value in log, log[-1500:]
