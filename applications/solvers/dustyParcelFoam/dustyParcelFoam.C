@@ -27,6 +27,18 @@ Description
     read from there. The run ends at endTime, or, with stopWhenFinished,
     once the injection is done and no parcel is left.
 
+    Data safety: every written time directory gets the marker file
+    <time>/uniform/writeComplete after all its files.  On start, a time
+    directory after the first (initial) one without the marker, i.e. cut
+    off by a kill during a write, is renamed <time>.incomplete and ignored,
+    so startFrom latestTime restarts from the last complete time (in
+    parallel: the last time complete on every rank).  The cloud's random
+    streams, counters and wall statistics are written with the parcels
+    (<time>/uniform/lagrangian/<cloud>/<cloud>State), so a run killed by
+    SIGTERM or SIGKILL and restarted ends exactly like an uninterrupted
+    one.  The gas case the fields came from is never opened: the solver
+    reads only this case.
+
 Usage
     \b dustyParcelFoam [OPTIONS]
 
@@ -45,6 +57,8 @@ Usage
 #include "fvCFD.H"
 #include "dustyCloud.H"
 #include "clockTime.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,6 +72,7 @@ int main(int argc, char *argv[])
     argList::addOption("cloud", "name", "Cloud name (default: cloud)");
 
     #include "setRootCase.H"
+    #include "setAsideIncompleteTimes.H"
     #include "createTime.H"
     #include "createMesh.H"
 
@@ -96,6 +111,7 @@ int main(int argc, char *argv[])
         {
             runTime.write();
         }
+        #include "writeCompletionMarker.H"
 
         if (++step % infoInterval == 0 || finished || runTime.writeTime())
         {
