@@ -183,7 +183,8 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     collideTime_(0),
     parcelSteps_(0),
     nCollisionsTotal_(0),
-    nSteps_(0)
+    nSteps_(0),
+    warnedDt_(false)
 {
     const dictionary& coeffs = this->coeffDict();
 
@@ -464,6 +465,18 @@ void Foam::DSMCCollision<CloudType>::collide()
             }
         }
 
+        // Collisions per real particle in this step: above 1 the time
+        // step does not resolve the collision time (warned once)
+        if (realColl > sw && !warnedDt_)
+        {
+            warnedDt_ = true;
+            WarningInFunction
+                << "cell " << celli << " at t = " << runTime.timeName()
+                << ": " << realColl/sw << " collisions per particle in one"
+                << " step (" << n << " parcels); a smaller time step"
+                << " resolves the collision time better" << endl;
+        }
+
         sigmaGMax_[celli] = sgMax;
         nCollAccum_[celli] += nColl;
         realCollAccum_[celli] += realColl;
@@ -542,6 +555,10 @@ void Foam::DSMCCollision<CloudType>::write() const
     nu.correctBoundaryConditions();
     nc.write();
     nu.write();
+
+    Info<< "dsmc: " << returnReduce(sum(nCollAccum_), sumOp<scalar>())
+        << " collisions in " << nStepsAccum_ << " steps since the last write"
+        << endl;
 
     self.nCollAccum_ = 0;
     self.realCollAccum_ = 0;

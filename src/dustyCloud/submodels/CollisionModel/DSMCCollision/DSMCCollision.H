@@ -271,6 +271,9 @@ private:
         scalar nCollisionsTotal_;
         label nSteps_;
 
+        //- A cell had more than one collision per particle in a step
+        bool warnedDt_;
+
 
     // Private Member Functions
 
