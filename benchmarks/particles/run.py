@@ -424,10 +424,32 @@ def part_cd(b: Bench, sizes: list[int], dt: float) -> dict[str, object]:
     return out
 
 
+def part_conv(b: Bench, n: int, dts: list[float], end: float) -> dict[str, object]:
+    """1 um spheres: parcels reaching the wall by t = end against the step."""
+    out: dict[str, object] = {}
+    for s in SOLVERS:
+        print(f"(conv) {s} d = 1 um", flush=True)
+        rows = []
+        for dt in dts:
+            r = b.run(s, 1e-6, n, dt, end, tag="conv-")
+            bins = b.bins(r)
+            w = bins.particles
+            mean = float((w * bins.mean_dE_over_E).sum() / w.sum()) if w.sum() > 0 else math.nan
+            rows.append(dict(dt=dt, impacts=int(bins.parcels.sum()), mean_dE_over_E=mean, cpu_s=r.cpu_s))
+        out[s] = rows
+    return out
+
+
 # --------------------------------------------------------------------------- report
 
 
 def print_tables(res: dict[str, dict[str, object]]) -> None:
+    if "conv" in res:
+        print("\n(conv) 1 um spheres, parcels on the wall by the end time against dt")
+        print("| solver | " + " | ".join(f"dt {r['dt']:g}" for r in next(iter(res["conv"].values()))) + " |")  # type: ignore[union-attr, attr-defined]
+        print("|---|" + "---|" * len(next(iter(res["conv"].values()))))  # type: ignore[arg-type]
+        for s, rows in res["conv"].items():
+            print(f"| {s} | " + " | ".join(f"{r['impacts']} ({r['mean_dE_over_E']:.2e})" for r in rows) + " |")  # type: ignore[attr-defined, index]
     if "a" in res:
         print("\n(a) run time against error (L2 of dE/E(theta) vs own reference)")
         print("| solver | d [um] | N | dt [s] | seeds | CPU [s] | loop CPU [s] | impacts | L2 mean | L2 max |")
@@ -567,7 +589,7 @@ def main(argv: list[str] | None = None) -> int:
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--quick", action="store_true", help="small sizes, minutes")
     g.add_argument("--full", action="store_true", help="the README's figures")
-    ap.add_argument("--parts", default="a,b,cd", help="comma list of a, b, cd")
+    ap.add_argument("--parts", default="b,cd,conv,a", help="comma list of b, cd, conv, a")
     args = ap.parse_args(argv)
     check_environment()
     full = args.full
@@ -582,9 +604,12 @@ def main(argv: list[str] | None = None) -> int:
         res["b"] = part_b(b, 20000 if full else 2000, dt, end)
     if "cd" in parts:
         res["cd"] = part_cd(b, [10**4, 10**5, 10**6] if full else [10**4, 10**5], dt)
+    if "conv" in parts:
+        res["conv"] = part_conv(b, 1000 if full else 200, [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8]
+                                if full else [1e-6, 2.5e-7], end)
     if "a" in parts:
         res["a"] = part_a(
-            b, [63, 125, 250, 500, 1000] if full else [100, 400],
+            b, [25, 50, 100, 200, 400, 800] if full else [100, 400],
             [1e-6, 2.5e-7] if full else [1e-6], end, 3 if full else 1,
         )
         for key, v in res["a"].items():
