@@ -372,7 +372,8 @@ void Foam::DSMCCollision<CloudType>::collide()
 
         counterRandom rnd(seed_, timeIndex, uint64_t(celli));
 
-        const scalar cand = 0.5*n*(n - 1)*wMax*sgMax*dt/V[celli];
+        const scalar cand =
+            min(0.5*n*(n - 1)*wMax*sgMax*dt/V[celli], scalar(labelMax/2));
         label nCand = label(cand);
         if (rnd.sample01() < cand - nCand)
         {

@@ -89,8 +89,9 @@ Description
     cloud order, a counting sort by cell packs them cell by cell, the cells'
     collisions work on that packed array and the changed velocities are
     written back; no per-cell lists, nothing reallocated once the arrays
-    have grown to the cloud's size.  About 60 ns per parcel-step at 10^5
-    parcels, independent of the parcels per cell (benchmarks/collisions).
+    have grown to the cloud's size.  35-40 ns per parcel-step at 10^4
+    parcels, 65-80 ns at 10^5-10^6, independent of the parcels per cell
+    (benchmarks/collisions, 0.05 collisions per parcel-step).
 
     Output at write times (volScalarFields, averages since the last write):
       - dsmcCollisions: accepted collisions per cell per step;
