@@ -234,7 +234,7 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
     ),
     maxContacts_
     (
-        readCheckedLabel(dict, "maxContacts", 100, 1, "maxContacts >= 1")
+        readCheckedLabel(dict, "maxContacts", 1000, 1, "maxContacts >= 1")
     ),
     maxFlightSteps_
     (

@@ -118,7 +118,7 @@ Usage
         Cf                  0.5;        // constant: Cf >= 0
         tolerance           1e-12;      // relative, (0, 1e-3]
         maxIterations       50;         // per contact, >= 1
-        maxContacts         100;        // per rebound, >= 1
+        maxContacts         1000;       // per rebound, >= 1
         maxFlightSteps      100000;     // per rebound, >= 10
         maxStepAngle        0.25;       // rad per free-flight step, (0, 1]
         minStepFraction     0.1;        // of the bounding radius, (0, 0.5]
@@ -127,7 +127,10 @@ Usage
     \endverbatim
     All entries are optional (defaults shown; 'an' defaults to 1, 'Cf' to
     1).  A bad value raises a FatalIOError naming the entry and its
-    allowed range.
+    allowed range.  maxContacts: an ellipsoid hitting at >= 1000 m/s near
+    the normal (a_n -> 0) rocks through hundreds of contacts before it
+    separates (up to ~740 at 3000 m/s, 90 deg; tests/test_stress.py); with
+    100 over half of those rebounds stopped unseparated.
 
 SourceFiles
     NonSphericalRebound.C
