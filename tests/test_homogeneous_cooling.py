@@ -13,6 +13,7 @@ forces, cooled by the cloud's ``dsmc`` collision model only:
 - the results do not depend on the parcel weight (nor on unequal weights
   in a cell) within the statistical error;
 - serial and 2-rank runs agree; a restart continues the run bit for bit;
+- partners from subcells leave the rates of this homogeneous gas unchanged;
 - momentum: conserved to round-off with equal weights, a zero-mean random
   walk of the size of the statistical error with unequal weights.
 
@@ -115,6 +116,23 @@ def test_cooling_follows_odes(cooling: Path, a_pn: str, a_pt: str, T_rot0: str) 
     assert d["T_tr"][-1] < 0.5 * d["T_tr"][0]
 
 
+def test_subcells_keep_the_rates(cooling: Path, tmp_path: Path) -> None:
+    # partners from subcells of ~2 parcels: the same collision frequency
+    # and cooling in this homogeneous gas (velocities independent of position)
+    elastic = tmp_path / "elastic"
+    run(["cp", "-r", str(cooling), str(elastic)], cwd=tmp_path)
+    params, d = run_case(elastic, a_pn="1", a_pt="1", nParcels="16000", subcellParcels="2")
+    assert "subcells adaptive" in (elastic / "log.dustyParcelFoam").read_text()
+    measured = (d["collisions"][-1] - d["collisions"][0]) / (d["t"][-1] - d["t"][0])
+    ratio = measured / params.collision_frequency(float(np.mean(d["T_tr"])))
+    params, d = run_case(cooling, nParcels="16000", subcellParcels="2")
+    e_tr, e_rot = ode_errors(params, d)
+    print(f"subcells: collision frequency ratio {ratio:.5f}, cooling max error"
+          f" T_tr {e_tr:.4f}, T_rot {e_rot:.4f}")
+    assert abs(ratio - 1) < 0.02
+    assert e_tr < 0.03 and e_rot < 0.03
+
+
 def test_weight_independence(cooling: Path, tmp_path: Path) -> None:
     results = {}
     for label, entries in {
@@ -202,7 +220,8 @@ def test_restart_continues_exactly(cooling: Path, tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     "entry, value, name",
-    [("a_pn", "1.5", "apn"), ("a_pt", "-1.2", "apt"), ("weightSpread", "1", "weightSpread")],
+    [("a_pn", "1.5", "apn"), ("a_pt", "-1.2", "apt"), ("weightSpread", "1", "weightSpread"),
+     ("subcellParcels", "0.5", "subcellParcels")],
 )
 def test_bad_entries_are_reported(cooling: Path, entry: str, value: str, name: str) -> None:
     set_entries(cooling, **{entry: value})

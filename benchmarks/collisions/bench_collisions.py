@@ -16,9 +16,12 @@ dsmc`` and ``none``:
 - ``diff ns``: the difference of the two runs' CPU times (ExecutionTime)
   over the parcel-steps (includes injection noise; the machine is shared).
 
+With ``--subcells S`` the partners come from subcells of about S parcels
+(``dsmcCoeffs/subcellParcels``), which adds the parcels' positions.
+
 Usage::
 
-    benchmarks/collisions/bench_collisions.py [--quick]
+    benchmarks/collisions/bench_collisions.py [--quick] [--subcells 2]
 
 Prints a Markdown table (benchmarks/README.md, section "Collisions").
 """
@@ -48,7 +51,9 @@ def foam(args: list[str], cwd: Path) -> str:
     return proc.stdout + proc.stderr
 
 
-def make_case(work: Path, n: int, ppc: int, steps: int, collisions: str) -> Path:
+def make_case(
+    work: Path, n: int, ppc: int, steps: int, collisions: str, subcells: float = 0
+) -> Path:
     case = work / f"n{n}_k{ppc}_{collisions}"
     shutil.copytree(CASE, case, ignore=shutil.ignore_patterns("log.*", "postProcessing"))
     foam(["./Allclean"], case)
@@ -68,6 +73,7 @@ def make_case(work: Path, n: int, ppc: int, steps: int, collisions: str) -> Path
     foam(["foamDictionary", cp, "-entry", "maxwellianBoxCoeffs/nParcels", "-remove"], case)
     foam(["foamDictionary", cp, "-entry", "maxwellianBoxCoeffs/parcelsPerCell", "-add", str(ppc)], case)
     foam(["foamDictionary", cp, "-entry", "dsmcCoeffs/writeGranularTemperature", "-set", "false"], case)
+    foam(["foamDictionary", cp, "-entry", "dsmcCoeffs/subcellParcels", "-set", f"{subcells}"], case)
     foam(["foamDictionary", cp, "-entry", "collisionModel", "-set", collisions], case)
     foam(["blockMesh"], case)
     (case / "0").mkdir(exist_ok=True)
@@ -90,6 +96,7 @@ def run(case: Path) -> tuple[float, float | None, float | None]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer, smaller configurations")
+    ap.add_argument("--subcells", type=float, default=0, help="parcels per subcell (0: none)")
     args = ap.parse_args()
 
     ppcs = [10, 50, 200]
@@ -102,7 +109,7 @@ def main() -> int:
                 n = max(2, round(math.sqrt(total / ppc)))
                 nparcels = n * n * ppc
                 steps = max(10, min(200, round(2e6 / nparcels)))
-                cpu_on, ns, coll = run(make_case(work, n, ppc, steps, "dsmc"))
+                cpu_on, ns, coll = run(make_case(work, n, ppc, steps, "dsmc", args.subcells))
                 cpu_off, _, _ = run(make_case(work, n, ppc, steps, "none"))
                 diff = 1e9 * (cpu_on - cpu_off) / (nparcels * steps)
                 rows.append((nparcels, ppc, n * n, steps, coll, ns, diff, cpu_off, cpu_on))
@@ -113,7 +120,7 @@ def main() -> int:
 
     print()
     print(f"{datetime.date.today().isoformat()}, 2 cores (shared), one rank, "
-          "OpenFOAM v1912 Debian, Opt build")
+          f"OpenFOAM v1912 Debian, Opt build, subcellParcels {args.subcells:g}")
     print()
     print("| parcels | per cell | cells | steps | collisions per parcel-step "
           "| dsmc ns per parcel-step | CPU difference ns per parcel-step "

@@ -48,6 +48,92 @@ void Foam::DSMCCollision<CloudType>::reserve(const label n)
     raw_.setSize(cap);
     P_.setSize(cap);
     touched_.setSize(cap);
+    if (subcellParcels_ > 0)
+    {
+        subOf_.setSize(cap);
+        subP_.setSize(cap);
+        subSrc_.setSize(cap);
+        subStart_.setSize(cap + 1);
+    }
+}
+
+
+template<class CloudType>
+Foam::label Foam::DSMCCollision<CloudType>::sortSubcells
+(
+    const label celli,
+    const label k0,
+    const label n
+)
+{
+    const polyMesh& mesh = this->owner().mesh();
+    const Vector<label>& solD = mesh.solutionD();
+    const label nD = mesh.nSolutionD();
+
+    const label s =
+        max(label(pow(n/subcellParcels_, 1.0/nD) + SMALL), label(1));
+    if (s < 2)
+    {
+        return 1;
+    }
+    label nSub = 1;
+    for (label d = 0; d < nD; ++d)
+    {
+        nSub *= s;
+    }
+
+    const point& x0 = cellMin_[celli];
+    const vector& span = cellSpan_[celli];
+
+    for (label a = 0; a <= nSub; ++a)
+    {
+        subStart_[a] = 0;
+    }
+    for (label k = 0; k < n; ++k)
+    {
+        const point& x = P_[k0 + k].x;
+        label idx = 0;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] == 1 && span[d] > 0)
+            {
+                const label id =
+                    min(max(label((x[d] - x0[d])/span[d]*s), label(0)), s - 1);
+                idx = idx*s + id;
+            }
+        }
+        subOf_[k] = idx;
+        ++subStart_[idx + 1];
+    }
+    for (label a = 0; a < nSub; ++a)
+    {
+        subStart_[a + 1] += subStart_[a];
+    }
+
+    // Stable counting sort of the cell's parcels by subcell (subStart_
+    // used as the cursor, then shifted back)
+    for (label k = 0; k < n; ++k)
+    {
+        const label t = subStart_[subOf_[k]]++;
+        subP_[t] = P_[k0 + k];
+        subSrc_[t] = src_[k0 + k];
+    }
+    for (label a = nSub; a > 0; --a)
+    {
+        subStart_[a] = subStart_[a - 1];
+    }
+    subStart_[0] = 0;
+    for (label a = 0; a < nSub; ++a)
+    {
+        for (label t = subStart_[a]; t < subStart_[a + 1]; ++t)
+        {
+            P_[k0 + t] = subP_[t];
+            src_[k0 + t] = subSrc_[t];
+            subOf_[t] = a;
+        }
+    }
+
+    return nSub;
 }
 
 
@@ -188,6 +274,28 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 {
     const dictionary& coeffs = this->coeffDict();
 
+    subcellParcels_ = coeffs.template getOrDefault<scalar>("subcellParcels", 0);
+    if (subcellParcels_ != 0 && !(subcellParcels_ >= 1))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry subcellParcels = " << subcellParcels_
+            << " out of range: 0 (no subcells) or [1, " << GREAT << ")"
+            << exit(FatalIOError);
+    }
+    if (subcellParcels_ > 0)
+    {
+        const polyMesh& pm = cloud.mesh();
+        cellMin_.setSize(pm.nCells());
+        cellSpan_.setSize(pm.nCells());
+        const labelListList& cp = pm.cellPoints();
+        forAll(cp, celli)
+        {
+            const boundBox bb(pm.points(), cp[celli], false);
+            cellMin_[celli] = bb.min();
+            cellSpan_[celli] = bb.span();
+        }
+    }
+
     const label seed = coeffs.template getOrDefault<label>("seed", 1);
     if (seed < 0)
     {
@@ -235,7 +343,9 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 
     Info<< "dsmc: a_pn " << kernel_.apn() << ", a_pt " << kernel_.apt()
         << " (beta = " << kernel_.beta() << "), seed " << seed_
-        << ", resetInterval " << resetInterval_ << endl;
+        << ", resetInterval " << resetInterval_
+        << ", subcells "
+        << (subcellParcels_ > 0 ? word("adaptive") : word("none")) << endl;
 }
 
 
@@ -301,6 +411,10 @@ void Foam::DSMCCollision<CloudType>::collide()
             q.r = r;
             q.m = c*p.rho()*r*r*r;
             q.w = p.nParticle();
+            if (subcellParcels_ > 0)
+            {
+                q.x = p.position();
+            }
             ++cellStart_[celli + 1];
             ++k;
         }
@@ -370,6 +484,11 @@ void Foam::DSMCCollision<CloudType>::collide()
             }
         }
 
+        const label nSub =
+            (subcellParcels_ > 0 && n >= 2*subcellParcels_)
+          ? sortSubcells(celli, k0, n)
+          : 1;
+
         counterRandom rnd(seed_, timeIndex, uint64_t(celli));
 
         const scalar cand =
@@ -386,7 +505,22 @@ void Foam::DSMCCollision<CloudType>::collide()
         for (label c = 0; c < nCand; ++c)
         {
             const label i = k0 + label(rnd.sample01()*n);
-            label j = k0 + label(rnd.sample01()*(n - 1));
+            label j = -1;
+            if (nSub > 1)
+            {
+                // The partner from i's subcell unless i is alone there
+                const label a = subOf_[i - k0];
+                const label s0 = subStart_[a];
+                const label m = subStart_[a + 1] - s0;
+                if (m >= 2)
+                {
+                    j = k0 + s0 + label(rnd.sample01()*(m - 1));
+                }
+            }
+            if (j < 0)
+            {
+                j = k0 + label(rnd.sample01()*(n - 1));
+            }
             if (j >= i)
             {
                 ++j;

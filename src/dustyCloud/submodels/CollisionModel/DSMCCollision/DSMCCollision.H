@@ -78,6 +78,18 @@ Description
     written as the field dsmcSigmaGMax at write times and read back at a
     restart.
 
+    Subcells (optional, subcellParcels > 0): partners are kept close, as
+    in Bird's subcells.  A cell of N >= 2 subcellParcels parcels is divided
+    into s^nD subcells of its bounding box along the solved directions,
+    s = floor((N/subcellParcels)^(1/nD)), re-made every step from the
+    parcels' positions (transient adaptive subcells); the first parcel of a
+    candidate pair is drawn from the cell, its partner from the same
+    subcell, or from the cell if it is alone there.  The candidate count
+    and the acceptance are those of the cell, so the cell's collision rate
+    is unchanged where the parcels' velocities do not depend on their
+    position in the cell.  Costs the parcels' positions (barycentric to
+    Cartesian) and one more sort.
+
     Random numbers: a counter-based hash (splitmix64) of (seed, time index,
     cell, draw number), no generator state: a run is reproducible, and a
     restart continues the uninterrupted run's random sequence exactly (the
@@ -126,6 +138,7 @@ Usage
         resetInterval   1;      // steps between strict (sigma g)_max
                                 // bounds (adaptive between); 0: only
                                 // when unset
+        subcellParcels  0;      // target parcels per subcell; 0: none
         writeGranularTemperature false;
         temperatureInterval 1;  // steps between csv rows
     }
@@ -137,6 +150,7 @@ Usage
         apt             | tangential restitution, [-1, 1]    | no  | 0.9
         seed            | random stream, >= 0                | no  | 1
         resetInterval   | steps between strict bounds, >= 0  | no  | 1
+        subcellParcels  | parcels per subcell, 0 or >= 1     | no  | 0
         writeGranularTemperature | csv of T_tr, T_rot        | no  | false
         temperatureInterval | steps between rows, >= 1       | no  | 1
     \endtable
@@ -214,6 +228,7 @@ public:
         scalar r;
         scalar m;
         scalar w;
+        point x;    // only with subcells
     };
 
 
@@ -227,6 +242,13 @@ private:
         uint64_t seed_;
 
         label resetInterval_;
+
+        //- Target parcels per subcell; 0: no subcells
+        scalar subcellParcels_;
+
+        // With subcells: each cell's bounding box
+        pointField cellMin_;
+        vectorField cellSpan_;
 
         bool writeTemperature_;
 
@@ -266,6 +288,13 @@ private:
             labelList src_;
             List<char> touched_;
 
+            // Subcells of one cell: start of each subcell, subcell of each
+            // parcel (cell order), and the sorting buffers
+            labelList subStart_;
+            labelList subOf_;
+            List<packedParcel> subP_;
+            labelList subSrc_;
+
         // Cost accounting
         scalar collideTime_;
         scalar parcelSteps_;
@@ -280,6 +309,10 @@ private:
 
         //- Grow the work arrays to hold n parcels
         void reserve(const label n);
+
+        //- Sort the n parcels of a cell from k0 by subcell; the number of
+        //  subcells (1: none)
+        label sortSubcells(const label celli, const label k0, const label n);
 
         //- Append the global granular temperatures etc. to the csv files
         void writeTemperatures(const scalar t, const bool before);
