@@ -50,6 +50,7 @@ void Foam::DSMCCollision<CloudType>::reserve(const label n)
     touched_.setSize(cap);
     if (subcellParcels_ > 0)
     {
+        xRaw_.setSize(cap);
         subOf_.setSize(cap);
         subP_.setSize(cap);
         subSrc_.setSize(cap);
@@ -91,7 +92,7 @@ Foam::label Foam::DSMCCollision<CloudType>::sortSubcells
     }
     for (label k = 0; k < n; ++k)
     {
-        const point& x = P_[k0 + k].x;
+        const point& x = xRaw_[src_[k0 + k]];
         label idx = 0;
         for (direction d = 0; d < vector::nComponents; ++d)
         {
@@ -413,7 +414,7 @@ void Foam::DSMCCollision<CloudType>::collide()
             q.w = p.nParticle();
             if (subcellParcels_ > 0)
             {
-                q.x = p.position();
+                xRaw_[k] = p.position();
             }
             ++cellStart_[celli + 1];
             ++k;

@@ -88,7 +88,8 @@ Description
     and the acceptance are those of the cell, so the cell's collision rate
     is unchanged where the parcels' velocities do not depend on their
     position in the cell.  Costs the parcels' positions (barycentric to
-    Cartesian) and one more sort.
+    Cartesian) and one more sort: about 50 ns per parcel-step more
+    (benchmarks/collisions).
 
     Random numbers: a counter-based hash (splitmix64) of (seed, time index,
     cell, draw number), no generator state: a run is reproducible, and a
@@ -228,7 +229,6 @@ public:
         scalar r;
         scalar m;
         scalar w;
-        point x;    // only with subcells
     };
 
 
@@ -289,9 +289,11 @@ private:
             List<char> touched_;
 
             // Subcells of one cell: start of each subcell, subcell of each
-            // parcel (cell order), and the sorting buffers
+            // parcel (cell order), positions (cloud order) and the sorting
+            // buffers
             labelList subStart_;
             labelList subOf_;
+            pointField xRaw_;
             List<packedParcel> subP_;
             labelList subSrc_;
 
