@@ -34,6 +34,10 @@ from dustyfoam.particles import read_counters, read_wall_statistics, time_dirs  
 
 PARTICLES = PROJECT_DIR / "tutorials" / "cylinderM3" / "particles"
 
+#: Time step with collisions: the collision time in the layer of rebounded
+#: particles at alpha_p = 1e-3 is ~0.2 us
+COLLISION_DT = 1e-7
+
 SHAPES = {
     "sphere": "{ sphere 1; }",
     "ellipsoid": "{ ellipsoid 1; }",
@@ -50,6 +54,7 @@ class Scenario:
     entries: dict[str, str] = field(default_factory=dict)
     end_time: float | None = None
     write_interval: float | None = None
+    delta_t: float | None = None
 
 
 def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
@@ -68,6 +73,8 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
         _foam(["foamDictionary", "constant/cloudParameters", "-entry", key, "-set", value], case)
     if s.end_time is not None:
         _foam(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", f"{s.end_time}"], case)
+    if s.delta_t is not None:
+        _foam(["foamDictionary", "system/controlDict", "-entry", "deltaT", "-set", f"{s.delta_t}"], case)
     if s.write_interval is not None:
         _foam(["foamDictionary", "system/controlDict", "-entry", "writeInterval", "-set",
                f"{s.write_interval}"], case)
@@ -162,8 +169,8 @@ def study_fig9(gas: Path, out: Path, parcels: int, collisions: bool = True) -> d
         for shape, fractions in SHAPES.items():
             s = Scenario(f"fig9_{shape}_{coll}", {
                 "shapeFractions": fractions, "volumeFraction": "1e-3",
-                "collisionModel": coll,
-            }, write_interval=2e-5)
+                "collisionModel": coll
+            }, write_interval=2e-5, delta_t=COLLISION_DT if coll == "dsmc" else None)
             case = run_scenario(s, gas, out, parcels)
             png = mach_particles_plot(case, out=out / f"fig9_{shape}_{coll}.png")
             result[s.name] = {"picture": str(png), **reach_numbers(case),
@@ -179,7 +186,7 @@ def study_fig10(gas: Path, out: Path, parcels: int, alpha: str = "1e-3", tag: st
         for coll in ("none", "dsmc"):
             s = Scenario(f"{tag}_{shape}_{coll}", {
                 "shapeFractions": SHAPES[shape], "volumeFraction": alpha, "collisionModel": coll,
-            })
+            }, delta_t=COLLISION_DT if coll == "dsmc" else None)
             case = run_scenario(s, gas, out, parcels)
             label = f"{shape}, {'with' if coll == 'dsmc' else 'without'} p-p collisions"
             cases[label] = case
