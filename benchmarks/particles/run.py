@@ -541,6 +541,8 @@ def plots(res: dict[str, dict[str, object]]) -> None:
                 n = np.array(v["ref_parcels"])  # type: ignore[index]
                 ok = (n > 0) & (th <= 90)
                 ax.plot(th[ok], de[ok], "o-", ms=3, label=f"{s} (reference)")
+            if d == "1":
+                ax.set_yscale("log")
             ax.set_xlabel("θ [deg]")
             ax.set_ylabel("ΔE/E")
             ax.set_title(f"{d} μm spheres")
@@ -589,8 +591,12 @@ def main(argv: list[str] | None = None) -> int:
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--quick", action="store_true", help="small sizes, minutes")
     g.add_argument("--full", action="store_true", help="the README's figures")
+    ap.add_argument("--replot", type=Path, help="only redraw the plots from a results JSON")
     ap.add_argument("--parts", default="b,cd,conv,a", help="comma list of b, cd, conv, a")
     args = ap.parse_args(argv)
+    if args.replot:
+        plots(json.loads(args.replot.read_text()))
+        return 0
     check_environment()
     full = args.full
     gas = ensure_gas_case("coarse")
