@@ -76,6 +76,14 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
+    if (!(runTime.deltaTValue() > 0) || !(runTime.endTime().value() >= 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "deltaT " << runTime.deltaTValue() << " must be > 0 and"
+            << " endTime " << runTime.endTime().value() << " >= 0"
+            << exit(FatalIOError);
+    }
+
     const word cloudName(args.getOrDefault<word>("cloud", "cloud"));
 
     const bool stopWhenFinished
