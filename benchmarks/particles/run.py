@@ -504,7 +504,8 @@ def time_to_error(rows: list[dict[str, float]], target: float = 0.02) -> dict[st
     return dict(n=g["n"], dt=g["dt"], cpu_s=g["cpu_s"], loop_cpu_s=g["loop_cpu_s"])
 
 
-def plots(res: dict[str, dict[str, object]]) -> None:
+def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
+    """The PNGs beside this script (suffix '-quick' for --quick runs)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -527,7 +528,7 @@ def plots(res: dict[str, dict[str, object]]) -> None:
             ax.set_title(f"{d} μm spheres")
             ax.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(HERE / "time_vs_error.png", dpi=110)
+        fig.savefig(HERE / f"time_vs_error{suffix}.png", dpi=110)
         plt.close(fig)
 
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
@@ -548,7 +549,7 @@ def plots(res: dict[str, dict[str, object]]) -> None:
             ax.set_title(f"{d} μm spheres")
             ax.legend()
         fig.tight_layout()
-        fig.savefig(HERE / "reference_dE.png", dpi=110)
+        fig.savefig(HERE / f"reference_dE{suffix}.png", dpi=110)
         plt.close(fig)
 
     if "b" in res:
@@ -563,7 +564,7 @@ def plots(res: dict[str, dict[str, object]]) -> None:
         ax.set_ylabel("CPU μs per parcel-step")
         ax.legend()
         fig.tight_layout()
-        fig.savefig(HERE / "cost_per_parcel_step.png", dpi=110)
+        fig.savefig(HERE / f"cost_per_parcel_step{suffix}.png", dpi=110)
         plt.close(fig)
 
     if "cd" in res:
@@ -582,7 +583,7 @@ def plots(res: dict[str, dict[str, object]]) -> None:
         for ax in axes:
             ax.legend()
         fig.tight_layout()
-        fig.savefig(HERE / "locate_memory.png", dpi=110)
+        fig.savefig(HERE / f"locate_memory{suffix}.png", dpi=110)
         plt.close(fig)
 
 
@@ -632,7 +633,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  {key} um: N {t['n']}, dt {t['dt']:g}: CPU {t['cpu_s']:.2f} s, loop CPU {t['loop_cpu_s']:.2f} s")
     out = HERE / ("results.json" if full else "results-quick.json")
     out.write_text(json.dumps(dict(meta=meta, **res), indent=1) + "\n")
-    plots(res)
+    plots(res, "" if full else "-quick")
     print(f"\n{meta}\nresults: {out}")
     return 0
 
