@@ -149,9 +149,54 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
         dE_over_E=bins.mean_dE_over_E.tolist(),
         dE_over_E_stderr=bins.stderr_dE_over_E.tolist(),
     )
+    theta, flux = energy_loss_per_incoming(case, patch)
+    result["dE_over_E_incoming"] = flux.tolist()
     out = case / "postProcessing" / "particleSummary.json"
     out.write_text(json.dumps(result, indent=2) + "\n")
     return result
+
+
+def read_state(case: Path, time: str | None = None) -> dict[str, object]:
+    """The cloud's counters of the state written at ``time`` (default: the latest)."""
+    from foamlib import FoamFile
+
+    times = [t for t in time_dirs(case) if (case / t / "uniform" / "lagrangian" / "cloud" / "cloudState").is_file()]
+    if not times:
+        raise ParticleCaseError(f"{case}: no written cloud state")
+    t = time or times[-1]
+    state = FoamFile(case / t / "uniform" / "lagrangian" / "cloud" / "cloudState")
+    return dict(state["counters"])  # type: ignore[arg-type]
+
+
+def energy_loss_per_incoming(case: Path, patch: str = "cylinder") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Delta E/E(theta) normalised by the cloud's incoming energy flux.
+
+    The energy lost at the wall in a theta bin, over all impacts (first and
+    later ones), divided by the kinetic energy the undisturbed cloud carries
+    through the projected strip of that bin, 2 R |sin theta_2 - sin theta_1|
+    of the cloud's width B (both halves). Unlike the mean per impact, slow
+    repeated impacts do not dilute it: it is the fraction of the incoming
+    energy that the wall takes in that bin. Returns (theta_deg, ratio).
+    """
+    from foamlib import FoamFile
+
+    root = case / "postProcessing" / "wallStatistics"
+    t = time_dirs(root)[-1]
+    cols: dict[str, list[float]] = {}
+    with open(root / t / f"{patch}.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            for k, v in row.items():
+                cols.setdefault(k, []).append(float(v))
+    theta0 = np.radians(np.array(cols["theta_min_deg"]))
+    theta1 = np.radians(np.array(cols["theta_max_deg"]))
+    lost = np.array(cols["energy_lost_J"])
+    energy = float(read_state(case, t)["injectedEnergy"])  # type: ignore[arg-type]
+    width = float(FoamFile(case / "constant" / "cloudParameters")["cloudWidth"])  # type: ignore[arg-type]
+    radius = 0.5 * float(FoamFile(case / "constant" / "caseParameters")["D"])  # type: ignore[arg-type]
+    strip = 2 * radius * np.abs(np.sin(np.minimum(theta1, np.pi / 2)) - np.sin(np.minimum(theta0, np.pi / 2)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(strip > 0, lost / (energy * strip / width), 0.0)
+    return np.degrees(0.5 * (theta0 + theta1)), ratio
 
 
 def l2_difference(a: WallBins, b: WallBins, theta_max: float = 90.0) -> float:

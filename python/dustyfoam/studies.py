@@ -141,6 +141,20 @@ def energy_loss(case: Path, theta_max: float = 30.0) -> tuple[float, float]:
     return mean, se
 
 
+def energy_loss_incoming(case: Path, theta_max: float = 30.0) -> float:
+    """Energy the wall takes over theta <= theta_max, as a fraction of what the
+    undisturbed cloud carries through the same projected strip."""
+    from dustyfoam.particles import energy_loss_per_incoming
+
+    theta, ratio = energy_loss_per_incoming(case)
+    b = read_wall_statistics(case)
+    ok = theta <= theta_max
+    # weight each bin by its strip: the ratio of the sums
+    t0, t1 = np.radians(theta[ok] - 0.5 * (b.theta_deg[1] - b.theta_deg[0])), np.radians(theta[ok] + 0.5 * (b.theta_deg[1] - b.theta_deg[0]))
+    strip = np.abs(np.sin(t1) - np.sin(t0))
+    return float((ratio[ok] * strip).sum() / strip.sum())
+
+
 def plot_energy_loss(cases: dict[str, Path], out: Path, title: str) -> None:
     fig, ax = plt.subplots(figsize=(6, 4))
     for label, case in cases.items():
@@ -191,7 +205,8 @@ def study_fig10(gas: Path, out: Path, parcels: int, alpha: str = "1e-3", tag: st
             label = f"{shape}, {'with' if coll == 'dsmc' else 'without'} p-p collisions"
             cases[label] = case
             m, se = energy_loss(case)
-            result[s.name] = {"dE_over_E_theta_le_30": m, "stderr": se}
+            result[s.name] = {"dE_over_E_theta_le_30": m, "stderr": se,
+                              "dE_over_E_incoming_theta_le_30": energy_loss_incoming(case)}
     plot_energy_loss(cases, out / f"{tag}.png", rf"$\alpha_{{p\infty}}$ = {alpha}")
     return result
 

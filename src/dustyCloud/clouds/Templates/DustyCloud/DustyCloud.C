@@ -59,6 +59,8 @@ void Foam::DustyCloud<ParcelType>::readState()
     nDeposited_ = c.getOrDefault<label>("deposited", 0);
     nLost_ = c.getOrDefault<label>("lost", 0);
     nWallHits_ = c.getOrDefault<label>("wallHits", 0);
+    injectedMass_ = c.getOrDefault<scalar>("injectedMassThisRank", 0);
+    injectedEnergy_ = c.getOrDefault<scalar>("injectedEnergyThisRank", 0);
     nEscaped_ = labelList(mesh_.boundaryMesh().size(), Zero);
     if (c.found("escaped"))
     {
@@ -82,6 +84,10 @@ void Foam::DustyCloud<ParcelType>::writeState() const
     c.add("lost", nLost_);
     c.add("wallHits", nWallHits_);
     c.add("escaped", nEscaped_);
+    c.add("injectedMass", returnReduce(injectedMass_, sumOp<scalar>()));
+    c.add("injectedEnergy", returnReduce(injectedEnergy_, sumOp<scalar>()));
+    c.add("injectedMassThisRank", injectedMass_);
+    c.add("injectedEnergyThisRank", injectedEnergy_);
     s.set("counters", c);
 
     dictionary ws;
@@ -147,6 +153,8 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     nLost_(0),
     nWallHits_(0),
     nEscaped_(mesh.boundaryMesh().size(), Zero),
+    injectedMass_(0),
+    injectedEnergy_(0),
     nLostWarnings_(0),
     nHistoryParcels_
     (
@@ -312,6 +320,8 @@ void Foam::DustyCloud<ParcelType>::addParcel(parcelType* p)
 {
     this->addParticle(p);
     ++nInjected_;
+    injectedMass_ += p->nParticle()*mass(*p);
+    injectedEnergy_ += p->nParticle()*kineticEnergy(*p);
 }
 
 

@@ -140,6 +140,10 @@ private:
         label nWallHits_;
         labelList nEscaped_;
 
+        //- Mass and kinetic energy of the real particles injected [kg, J]
+        scalar injectedMass_;
+        scalar injectedEnergy_;
+
         //- Rate of lost-parcel warnings
         label nLostWarnings_;
 
