@@ -19,11 +19,11 @@ bins it by theta exactly as dustyParcelFoam's wallStatistics does.
 
 Usage::
 
-    . etc/bashrc && python benchmarks/particles/run.py --quick   # ~5 min
-    . etc/bashrc && python benchmarks/particles/run.py --full    # ~40 min
+    . etc/bashrc && python benchmarks/particles/run.py --quick   # ~2 min
+    . etc/bashrc && python benchmarks/particles/run.py --full    # ~15 min
 
 Runs go to ``build/bench-particles/``; tables are printed and written to
-``benchmarks/particles/results.json``, plots to ``benchmarks/particles/*.png``.
+``benchmarks/particles/results.json``, plots to ``benchmarks/particles/*.png`` (``*-quick.png`` for --quick).
 Every run is serial (one core).
 """
 
