@@ -5,6 +5,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
 
     python benchmarks/gas/bench_gas.py levels [-levels xcoarse coarse medium] [-np 1|2]
     python benchmarks/gas/bench_gas.py paper-cost [-iterations 30]
+    python benchmarks/gas/bench_gas.py wall [-level coarse] [-first-cell 0.1 ...]
     python benchmarks/gas/bench_gas.py lts-vs-global [-level coarse] [-first-cell 0.05] [-max-minutes 15]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
@@ -14,11 +15,13 @@ iterations, wall time and the error of standoff, p_stag, q_stag and cd
 against the finest level, with Richardson extrapolation from the three finest
 levels (a factor-2 sequence) where three are there.
 
+``wall`` reruns a level with other first-cell heights (wall resolution).
+
 ``paper-cost`` times a few LTS iterations on the paper mesh (~310 000 cells).
 
 ``lts-vs-global`` runs one mesh (by default ``coarse`` with the wall
 resolution of the paper level, first cell 0.05 D/sqrt(Re_D)) twice: the
-project's settings (LTS, local Courant number 0.2, Billig start, automatic stop) and stock
+project's settings (LTS, local Courant number from controlDict, Billig start, automatic stop) and stock
 rhoCentralFoam global time stepping (Euler, maxCo 0.5, same start). Both
 write fields every ``-write`` steps; the wall time to the same answer is
 the first written time after which the standoff and q_stag stay within 1% of
@@ -139,6 +142,29 @@ def levels_table(results: list[dict]) -> str:
                 err = (finest[q] - e[0]) / abs(e[0]) * 100
                 row.append(f"{e[0] * scale:{fmt}} (order {e[1]:.1f}; finest {err:+.2f}%)")
         lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def run_wall(level: str, first_cell: float) -> dict:
+    """One level with another wall resolution (first cell in D/sqrt(Re_D)), serial, to its stop."""
+    case = fresh_case(f"wall-{level}-{first_cell:g}")
+    sh(["./Allrun", "-level", level, "-first-cell", str(first_cell)], cwd=case)
+    s = asdict(summarize(case))
+    s.update(level=level, first_cell=first_cell)
+    return s
+
+
+def wall_table(results: list[dict]) -> str:
+    lines = [
+        "| level | first cell [D/√Re_D] | first cell [μm] | cells | iterations | CPU [s] | standoff [mm] | p_stag [Pa] | q_stag [W/m²] | cd |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in sorted(results, key=lambda r: (r["level"], -r["first_cell"])):
+        h1 = r["first_cell"] * 0.02 / math.sqrt(r["reynolds"]) * 1e6
+        lines.append(
+            f"| {r['level']} | {r['first_cell']:g} | {h1:.1f} | {r['cells']} | {r['iterations']} | {r['cpu_time_s']:.0f} | "
+            f"{r['standoff_m'] * 1e3:.3f} | {r['p_stag_Pa']:.0f} | {r['q_stag_W_m2']:.0f} | {r['cd']:.4f} |"
+        )
     return "\n".join(lines)
 
 
@@ -284,7 +310,7 @@ def lts_table(r: dict) -> str:
         return f"{h['iterations']} | {h['cpu_time_s']:.0f} | {h['wall_time_s']:.0f}" if h else "not reached | - | -"
 
     lines.append(
-        f"| LTS (localEuler, Co 0.2, auto stop) | {cols(hit)} | {ref['iterations']} | {ref['cpu_time_s']:.0f} | "
+        f"| LTS (localEuler, auto stop) | {cols(hit)} | {ref['iterations']} | {ref['cpu_time_s']:.0f} | "
         f"{ref['standoff_m'] * 1e3:.3f} | {ref['q_stag_W_m2']:.0f} |"
     )
     g, last = r["global_to_1pct"], r["global_last"]
@@ -332,6 +358,9 @@ def main() -> None:
     p.add_argument("-first-cell", type=float, default=0.05)
     p.add_argument("-max-minutes", type=float, default=15)
     p.add_argument("-write", type=int, default=500)
+    p = sub.add_parser("wall")
+    p.add_argument("-level", default="coarse")
+    p.add_argument("-first-cell", type=float, nargs="+", default=[0.1])
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -341,14 +370,22 @@ def main() -> None:
         for level in args.levels:
             old[(level, args.np)] = run_level(level, args.np, args.max_minutes)
             save("levels", list(old.values()))
+    elif args.cmd == "wall":
+        old = {(r["level"], r["first_cell"]): r for r in (load("wall") or [])}
+        for fc in args.first_cell:
+            old[(args.level, fc)] = run_wall(args.level, fc)
+            save("wall", list(old.values()))
     elif args.cmd == "paper-cost":
         save("paper-cost", paper_cost(args.iterations))
     elif args.cmd == "lts-vs-global":
         save("lts-vs-global", lts_vs_global(args.level, args.first_cell, args.max_minutes, args.write))
 
-    levels, paper, lts = load("levels"), load("paper-cost"), load("lts-vs-global")
+    levels, paper, lts, wall = load("levels"), load("paper-cost"), load("lts-vs-global"), load("wall")
     if levels:
         print(levels_table(levels))
+    if wall:
+        print()
+        print(wall_table(wall))
     if paper:
         print(
             f"\npaper level: {paper['cells']} cells, {paper['s_per_iteration']:.3f} s per LTS iteration (serial); "
