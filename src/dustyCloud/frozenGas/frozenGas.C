@@ -216,7 +216,6 @@ Foam::frozenGas::frozenGas(const fvMesh& mesh, const dictionary& dict)
 
 Foam::frozenGas::state Foam::frozenGas::stateAt
 (
-    const vector& position,
     const barycentric& coordinates,
     const tetIndices& tetIs,
     const label celli

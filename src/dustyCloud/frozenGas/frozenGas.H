@@ -171,7 +171,6 @@ public:
         //- The state at a parcel (cell value or cellPoint interpolation)
         state stateAt
         (
-            const vector& position,
             const barycentric& coordinates,
             const tetIndices& tetIs,
             const label celli

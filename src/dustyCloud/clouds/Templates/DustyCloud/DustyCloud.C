@@ -95,7 +95,13 @@ void Foam::DustyCloud<ParcelType>::writeState() const
     s.set("wallStatistics", ws);
 
     s.instance() = mesh_.time().timeName();
+
+    // Full precision, whatever writePrecision: a restart must continue the
+    // sums of the wall statistics bit for bit
+    const unsigned int precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(std::numeric_limits<scalar>::max_digits10);
     s.regIOobject::write();
+    IOstream::defaultPrecision(precision);
 }
 
 

@@ -14,6 +14,7 @@ License
 #include "DustyParcel.H"
 #include "meshTools.H"
 #include "wallPolyPatch.H"
+#include "frozenGas.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -62,11 +63,13 @@ bool Foam::DustyParcel<ParcelType>::move
             h = maxCo*lCell/magU;
         }
 
-        const auto gas =
-            cloud.gas().stateAt
-            (
-                p.position(), p.coordinates(), p.currentTetIndices(), celli
-            );
+        const frozenGas& fg = cloud.gas();
+        const frozenGas::state gas
+        (
+            fg.interpolation() == frozenGas::interpolationType::cell
+          ? fg.cellState(celli)
+          : fg.stateAt(p.coordinates(), p.currentTetIndices(), celli)
+        );
 
         // Exponential midpoint: rates at the state predicted at h/2
         scalar k, kOmega;

@@ -152,46 +152,58 @@ Foam::label Foam::CloudBlockInjection<CloudType>::findCell
 
 
 template<class CloudType>
-void Foam::CloudBlockInjection<CloudType>::generate()
+void Foam::CloudBlockInjection<CloudType>::drawCandidate
+(
+    const label i,
+    point& x,
+    label& shapeType,
+    vector& halfAxes,
+    quaternion& orientation
+) const
 {
     const fvMesh& mesh = this->owner().mesh();
 
     // The global bounds: a candidate is the same on every rank
     const boundBox bb(mesh.points(), true);
-    const bool twoD = mesh.nSolutionD() == 2;
-    const scalar depth = bb.span().z();
-    const scalar zMid = 0.5*(bb.min().z() + bb.max().z());
-    const scalar Vblock = length_*width_*depth;
+
+    Random rnd(streamSeed(seed_, i));
+    x = point
+    (
+        origin_.x() + length_*rnd.sample01<scalar>(),
+        origin_.y() + width_*rnd.sample01<scalar>(),
+        0.5*(bb.min().z() + bb.max().z())
+    );
+    const scalar zRand = rnd.sample01<scalar>();
+    if (mesh.nSolutionD() != 2)
+    {
+        x.z() = bb.min().z() + bb.span().z()*zRand;
+    }
+
+    const particleShape::shapeType type = shapes_.sampleType(rnd);
+    const scalar d = size_->sample(rnd);
+    halfAxes = shapes_.sampleHalfAxes(type, 0.5*d, rnd);
+    shapeType = static_cast<label>(type);
+    orientation = uniformRandomOrientation(rnd);
+}
+
+
+template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::generate()
+{
+    const fvMesh& mesh = this->owner().mesh();
+    const boundBox bb(mesh.points(), true);
+    const scalar Vblock = length_*width_*bb.span().z();
 
     positions_.setSize(nParcels_);
-    halfAxes_.setSize(nParcels_);
-    orientations_.setSize(nParcels_);
-    shapeTypes_.setSize(nParcels_);
     scalar sumVp = 0;
+    label type;
+    vector halfAxes;
+    quaternion q;
 
     for (label i = 0; i < nParcels_; ++i)
     {
-        Random rnd(streamSeed(seed_, i));
-        point x
-        (
-            origin_.x() + length_*rnd.sample01<scalar>(),
-            origin_.y() + width_*rnd.sample01<scalar>(),
-            zMid
-        );
-        const scalar zRand = rnd.sample01<scalar>();
-        if (!twoD)
-        {
-            x.z() = bb.min().z() + depth*zRand;
-        }
-        positions_[i] = x;
-
-        const particleShape::shapeType type = shapes_.sampleType(rnd);
-        const scalar d = size_->sample(rnd);
-        halfAxes_[i] = shapes_.sampleHalfAxes(type, 0.5*d, rnd);
-        shapeTypes_[i] = static_cast<label>(type);
-        orientations_[i] = uniformRandomOrientation(rnd);
-
-        sumVp += particleShape(type, halfAxes_[i], shapes_.cut()).volume();
+        drawCandidate(i, positions_[i], type, halfAxes, q);
+        sumVp += particleShape(type, halfAxes, shapes_.cut()).volume();
     }
 
     nParticle_ = volumeFraction_*Vblock/sumVp;
@@ -208,16 +220,21 @@ void Foam::CloudBlockInjection<CloudType>::addCandidate
 {
     CloudType& cloud = this->owner();
 
+    point x0;
+    label type;
+    vector halfAxes;
+    quaternion q;
+    drawCandidate(i, x0, type, halfAxes, q);
+
     const vector U = gasVelocity_ ? cloud.gas().cellState(celli).U : U0_;
-    const particleShape shape(shapeTypes_[i], halfAxes_[i], shapes_.cut());
+    const particleShape shape(type, halfAxes, shapes_.cut());
 
     cloud.addParcel
     (
         new typename CloudType::parcelType
         (
-            cloud.mesh(), x, celli, U, omega0_, orientations_[i],
-            halfAxes_[i], density_, shape.volumeEquivalentRadius(),
-            nParticle_, shapeTypes_[i]
+            cloud.mesh(), x, celli, U, omega0_, q, halfAxes, density_,
+            shape.volumeEquivalentRadius(), nParticle_, type
         )
     );
 }
@@ -307,9 +324,6 @@ void Foam::CloudBlockInjection<CloudType>::inject()
     // The candidates and the search are not needed any more
     search_.clear();
     positions_.clear();
-    halfAxes_.clear();
-    orientations_.clear();
-    shapeTypes_.clear();
 }
 
 

@@ -104,11 +104,11 @@ protected:
         //- Time taken to locate the parcels [s]
         scalar locateTime_;
 
-        // The candidate parcels (the same on every rank)
+        //- The candidates' positions (the same on every rank); their other
+        //  properties are drawn again from their streams when injected
         List<point> positions_;
-        List<vector> halfAxes_;
-        List<quaternion> orientations_;
-        labelList shapeTypes_;
+
+        //- Real particles per parcel
         scalar nParticle_;
 
         //- Cell search (walk from a seed cell; its octree built once)
@@ -121,7 +121,17 @@ protected:
         //  -1 if not in this rank's mesh
         label findCell(const point& x, const label seedCell) const;
 
-        //- Draw the candidates, each from its own random stream (seed, i)
+        //- Draw candidate i from its own random stream (seed, i)
+        void drawCandidate
+        (
+            const label i,
+            point& x,
+            label& shapeType,
+            vector& halfAxes,
+            quaternion& orientation
+        ) const;
+
+        //- Draw the candidates' positions and the weight nParticle
         void generate();
 
         //- Add candidate i at position x in cell celli
