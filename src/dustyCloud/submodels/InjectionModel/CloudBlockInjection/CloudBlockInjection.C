@@ -164,7 +164,7 @@ void Foam::CloudBlockInjection<CloudType>::drawCandidate
     const fvMesh& mesh = this->owner().mesh();
 
     // The global bounds: a candidate is the same on every rank
-    const boundBox bb(mesh.points(), true);
+    const boundBox& bb = globalBounds_;
 
     Random rnd(streamSeed(seed_, i));
     x = point
@@ -191,8 +191,8 @@ template<class CloudType>
 void Foam::CloudBlockInjection<CloudType>::generate()
 {
     const fvMesh& mesh = this->owner().mesh();
-    const boundBox bb(mesh.points(), true);
-    const scalar Vblock = length_*width_*bb.span().z();
+    globalBounds_ = boundBox(mesh.points(), true);
+    const scalar Vblock = length_*width_*globalBounds_.span().z();
 
     positions_.setSize(nParcels_);
     scalar sumVp = 0;

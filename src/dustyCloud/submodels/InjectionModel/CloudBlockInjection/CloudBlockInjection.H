@@ -111,6 +111,9 @@ protected:
         //- Real particles per parcel
         scalar nParticle_;
 
+        //- Global bounds of the mesh (set by generate(), collective)
+        boundBox globalBounds_;
+
         //- Cell search (walk from a seed cell; its octree built once)
         mutable autoPtr<meshSearch> search_;
 
