@@ -88,9 +88,9 @@ class Domain:
     """Extent of the domain, in units of the diameter D unless stated."""
 
     upstream: float = 1.5
-    """inlet distance ahead of the stagnation point"""
+    """inlet distance ahead of the stagnation point (at least; see domain_extent)"""
     height: float = 2.75
-    """half-height H of the inlet/outlet at x = 0 (from the axis)"""
+    """half-height H of the inlet/outlet at x = 0 from the axis (at least; see domain_extent)"""
     shock_margin: float = 1.3
     """shock-layer edge at this multiple of Billig's shock distance ..."""
     shock_pad: float = 0.05
@@ -126,10 +126,7 @@ class RayLayout:
 def ray_layout(fs: FreeStream, lev: MeshLevel, dom: Domain) -> RayLayout:
     """Wall and inlet nodes on the radial rays (one per contour node) and where each block ends."""
     R = 0.5 * fs.D
-    a = R + dom.upstream * fs.D
-    b = dom.height * fs.D
-    if b <= R:
-        raise MeshError(f"domain height {dom.height} D does not clear the cylinder")
+    a, b = domain_extent(fs, dom)
     phi = np.linspace(0.0, 0.5 * math.pi, lev.n_contour + 1)
     direction = np.column_stack([-np.cos(phi), np.sin(phi)])
     wall = R * direction
@@ -141,8 +138,8 @@ def ray_layout(fs: FreeStream, lev: MeshLevel, dom: Domain) -> RayLayout:
     t_shock = dom.shock_margin * t_s + dom.shock_pad * R / length
     if np.any(t_shock > 0.92):
         raise MeshError(
-            f"the bow shock predicted for M = {fs.mach:.2f} leaves too little room to the inlet: "
-            "increase Domain.upstream/height"
+            f"the bow shock predicted for M = {fs.mach:.2f} leaves too little room to the inlet "
+            "(Domain.upstream/height)"
         )
 
     h1 = lev.first_cell * fs.D / math.sqrt(fs.reynolds)
@@ -158,6 +155,24 @@ def ray_layout(fs: FreeStream, lev: MeshLevel, dom: Domain) -> RayLayout:
     free = (1 - t_shock[0]) * length[0]
     growth_free = _growth_for(free, spacing, lev.n_free)
     return RayLayout(phi, wall, outer, t_bl, t_shock, n_bl, growth_free)
+
+
+def domain_extent(fs: FreeStream, dom: Domain) -> tuple[float, float]:
+    """Semi-axes (upstream from the centre, height at x = 0) of the elliptic inlet.
+
+    ``dom.upstream`` and ``dom.height`` are minima; they grow where Billig's bow
+    shock for this Mach number would leave less than 25 % of room beyond the
+    shock-layer edge (low Mach numbers, whose shock stands further off).
+    """
+    R = 0.5 * fs.D
+    if dom.height * fs.D <= R:
+        raise MeshError(f"domain height {dom.height} D does not clear the cylinder")
+    edge_axis = dom.shock_margin * fs.billig_standoff + dom.shock_pad * R
+    y_out = brentq(fs.billig_shock_x, 0.0, 1e3 * fs.D)  # the shock meets the outlet plane x = 0
+    edge_out = dom.shock_margin * (y_out - R) + dom.shock_pad * R
+    a = max(R + dom.upstream * fs.D, R + 1.6 * edge_axis)
+    b = max(dom.height * fs.D, R + 1.3 * edge_out)
+    return a, b
 
 
 def _shock_crossing(fs: FreeStream, wall: np.ndarray, outer: np.ndarray) -> float:
