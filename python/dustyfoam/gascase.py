@@ -51,7 +51,7 @@ def _is_input(rel: Path) -> bool:
     top = rel.parts[0]
     if top in ("system", "constant", "0.orig"):
         return "polyMesh" not in rel.parts
-    return top.startswith("All") or top == "README.md"
+    return top.startswith("All")  # a README change does not change the run
 
 
 def ensure_gas_case(level: str = "coarse", parallel: bool = False, timeout: float = 3600) -> Path:
