@@ -140,8 +140,12 @@ CYLINDER_ROWS = [
     Row("unknown injection", CPROPS, "injectionModel", "teleport", ("teleport",)),
     Row("unknown inflow patch", CPROPS, "patchInflowCoeffs/inflowPatch", "nowhere", ("nowhere",)),
     Row("unknown statistics patch", CPROPS, "wallStatistics/patches", "(nowhere)", ("nowhere",)),
-    Row("unknown gas interpolation", CPROPS, "frozenGas", "{ gasTime 0; interpolation spline; }",
-        ("spline",)),
+    Row("unknown gas interpolation", CP, "interpolation", "spline", ("spline",)),
+    Row("rebound A negative", CP, "rebound", "{ normalRestitution lashkov; A -0.1; n 0.61; }",
+        ("'A'",)),
+    Row("rebound unknown friction", CP, "rebound", "{ friction sticky; }", ("sticky",)),
+    Row("dsmc apn above 1", CP, "apn", "1.5", ("apn",), also=(("collisionModel", "dsmc"),)),
+    Row("dsmc apt below -1", CP, "apt", "-2", ("apt",), also=(("collisionModel", "dsmc"),)),
 ]
 
 

@@ -36,7 +36,8 @@ Description
     streams, counters and wall statistics are written with the parcels
     (<time>/uniform/lagrangian/<cloud>/<cloud>State), so a run killed by
     SIGTERM or SIGKILL and restarted ends exactly like an uninterrupted
-    one.  The gas case the fields came from is never opened: the solver
+    one; the start time's value is taken at full precision from
+    <time>/uniform/time (not from the rounded directory name).  The gas case the fields came from is never opened: the solver
     reads only this case.
 
 Usage
@@ -74,6 +75,7 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "setAsideIncompleteTimes.H"
     #include "createTime.H"
+    #include "setExactStartTime.H"
     #include "createMesh.H"
 
     if (!(runTime.deltaTValue() > 0) || !(runTime.endTime().value() >= 0))
