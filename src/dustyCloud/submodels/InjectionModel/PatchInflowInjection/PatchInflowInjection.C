@@ -188,6 +188,13 @@ void Foam::PatchInflowInjection<CloudType>::inject()
         }
     }
 
+    // Nothing has reached the mesh yet: the same on every rank (the
+    // candidates and the pending list are global), so no exchange
+    if (i0 == 0)
+    {
+        return;
+    }
+
     // All ranks learn what was found anywhere
     List<labelList> allFound(Pstream::nProcs());
     allFound[Pstream::myProcNo()] = found;
