@@ -78,6 +78,12 @@ void Foam::DustyCloud<ParcelType>::writeState() const
 {
     IOdictionary& s = const_cast<IOdictionary&>(state_);
 
+    // Full precision, whatever writePrecision, from here on: dictionary::add
+    // and set format their values with it, and a restart must continue the
+    // counters, the random streams and the wall statistics' sums bit for bit
+    const unsigned int precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(std::numeric_limits<scalar>::max_digits10);
+
     dictionary c;
     c.add("injected", nInjected_);
     c.add("deposited", nDeposited_);
@@ -95,12 +101,8 @@ void Foam::DustyCloud<ParcelType>::writeState() const
     s.set("wallStatistics", ws);
 
     s.instance() = mesh_.time().timeName();
-
-    // Full precision, whatever writePrecision: a restart must continue the
-    // sums of the wall statistics bit for bit
-    const unsigned int precision = IOstream::defaultPrecision();
-    IOstream::defaultPrecision(std::numeric_limits<scalar>::max_digits10);
     s.regIOobject::write();
+
     IOstream::defaultPrecision(precision);
 }
 
