@@ -17,8 +17,7 @@ License
 #include "CollisionModel.H"
 #include "meshTools.H"
 #include "emptyPolyPatch.H"
-#include "OFstream.H"
-#include "OSspecific.H"
+#include "csvFile.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -385,20 +384,15 @@ void Foam::DustyCloud<ParcelType>::writeHistory() const
         return;
     }
 
-    const fileName dir(mesh_.time().globalPath()/"postProcessing");
-    mkDir(dir);
-    const fileName file(dir/"parcelHistory.csv");
-    const bool fresh = !isFile(file);
-    OFstream os
+    autoPtr<OFstream> osPtr
     (
-        file, IOstream::ASCII, IOstream::currentVersion,
-        IOstream::UNCOMPRESSED, true
+        appendCsv
+        (
+            mesh_.time(), "parcelHistory.csv",
+            "id,t,x,y,z,Ux,Uy,Uz,omegax,omegay,omegaz"
+        )
     );
-    os.precision(12);
-    if (fresh)
-    {
-        os  << "id,t,x,y,z,Ux,Uy,Uz,omegax,omegay,omegaz" << nl;
-    }
+    OFstream& os = osPtr();
     for (const auto& procRows : all)
     {
         for (const auto& r : procRows)

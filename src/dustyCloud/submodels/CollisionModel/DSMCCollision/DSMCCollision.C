@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DSMCCollision.H"
+#include "csvFile.H"
 #include "volFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "OFstream.H"
@@ -189,38 +190,29 @@ void Foam::DSMCCollision<CloudType>::writeTemperatures
         sw > 0 ? (swmv2 - (swm > 0 ? magSqr(swmv)/swm : 0))/(3*sw) : 0;
     const scalar Trot = sw > 0 ? swIo2/(3*sw) : 0;
 
-    const fileName dir(cloud.mesh().time().globalPath()/"postProcessing");
-    mkDir(dir);
-
     {
-        const fileName file(dir/"granularTemperature.csv");
-        const bool fresh = !isFile(file);
-        OFstream os
+        autoPtr<OFstream> osPtr
         (
-            file, IOstream::ASCII, IOstream::currentVersion,
-            IOstream::UNCOMPRESSED, true
+            appendCsv
+            (
+                cloud.mesh().time(), "granularTemperature.csv",
+                "t,T_tr,T_rot,collisions"
+            )
         );
-        os.precision(12);
-        if (fresh)
-        {
-            os  << "t,T_tr,T_rot,collisions" << nl;
-        }
+        OFstream& os = osPtr();
         os  << t << ',' << Ttr << ',' << Trot << ','
             << collisionsPerParticle_ << nl;
     }
     {
-        const fileName file(dir/"cloudMomentum.csv");
-        const bool fresh = !isFile(file);
-        OFstream os
+        autoPtr<OFstream> osPtr
         (
-            file, IOstream::ASCII, IOstream::currentVersion,
-            IOstream::UNCOMPRESSED, true
+            appendCsv
+            (
+                cloud.mesh().time(), "cloudMomentum.csv",
+                "t,Px,Py,Pz,Lx,Ly,Lz,E"
+            )
         );
-        os.precision(15);
-        if (fresh)
-        {
-            os  << "t,Px,Py,Pz,Lx,Ly,Lz,E" << nl;
-        }
+        OFstream& os = osPtr();
         os  << t << ',' << swmv.x() << ',' << swmv.y() << ',' << swmv.z()
             << ',' << swIo.x() << ',' << swIo.y() << ',' << swIo.z()
             << ',' << 0.5*(swmv2 + swIo2) << nl;
