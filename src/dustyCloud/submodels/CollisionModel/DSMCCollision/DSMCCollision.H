@@ -166,6 +166,7 @@ SourceFiles
 
 #include "CollisionModel.H"
 #include "roughSphereCollision.H"
+#include "streamSeed.H"
 #include "scalarField.H"
 #include "vectorField.H"
 #include <cstdint>
@@ -199,10 +200,7 @@ public:
 
         static inline uint64_t mix(uint64_t z)
         {
-            z += 0x9E3779B97F4A7C15ull;
-            z = (z ^ (z >> 30))*0xBF58476D1CE4E5B9ull;
-            z = (z ^ (z >> 27))*0x94D049BB133111EBull;
-            return z ^ (z >> 31);
+            return splitMix64(z);
         }
 
         //- The stream of (seed, time index, cell)
