@@ -597,7 +597,8 @@ int main(int argc, char *argv[])
     if (nFail)
     {
         Info<< nFail << " check(s) FAILED" << nl;
-        return 1;
+        // Debian's v1912 ~argList() ends the process with status 0
+        UPstream::exit(1);
     }
 
     Info<< "all checks passed" << nl;

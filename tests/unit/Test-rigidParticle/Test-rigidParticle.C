@@ -878,7 +878,9 @@ int main(int argc, char *argv[])
     Info<< nl << (nFail ? "FAILED: " : "All passed: ") << nFail
         << " failure(s)" << nl;
 
-    return nFail ? 1 : 0;
+    // Debian's v1912 ~argList() ends the process with status 0: exit here
+    UPstream::exit(nFail ? 1 : 0);
+    return 0;
 }
 
 
