@@ -16,7 +16,7 @@ Description
     Base of the particle-particle collision models (sect. 5): called once
     per time step after the parcels moved.
 
-    Models: none.
+    Models: none, dsmc (Bird's no-time-counter with rough spheres).
 
     Selected by the entry collisionModel of the cloud's properties; a model's
     coefficients are in the sub-dictionary <model>Coeffs.

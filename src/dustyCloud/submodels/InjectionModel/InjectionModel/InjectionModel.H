@@ -17,7 +17,7 @@ Description
     keeps whatever it needs for a restart in the cloud's state dictionary
     (uniform/lagrangian/<cloud>/<cloud>State).
 
-    Models: none, cloudBlock (Fig. 8), patchInflow.
+    Models: none, cloudBlock (Fig. 8), patchInflow, maxwellianBox.
 
     Selected by the entry injectionModel of the cloud's properties; a model's
     coefficients are in the sub-dictionary <model>Coeffs.
