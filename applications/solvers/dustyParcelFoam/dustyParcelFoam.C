@@ -46,6 +46,11 @@ Usage
     Options:
       - \par -cloud \<name\>
         Cloud name (default: cloud): reads constant/<name>Properties
+      - \par -newParameters
+        Continue from a written time although the inputs it was made with
+        (the expanded cloud properties, deltaT, the frozen gas) differ from
+        the case's now; without it such a restart stops and names every
+        changed entry
 
     controlDict entries besides the usual ones:
     \verbatim
@@ -71,6 +76,12 @@ int main(int argc, char *argv[])
         " collisions) on a frozen gas field"
     );
     argList::addOption("cloud", "name", "Cloud name (default: cloud)");
+    argList::addBoolOption
+    (
+        "newParameters",
+        "Continue a written time although the case's inputs (cloud"
+        " properties, deltaT, gas) differ from those it was made with"
+    );
 
     #include "setRootCase.H"
     #include "setAsideIncompleteTimes.H"
@@ -98,7 +109,7 @@ int main(int argc, char *argv[])
     );
 
     Info<< "Constructing cloud " << cloudName << nl << endl;
-    dustyCloud cloud(cloudName, mesh);
+    dustyCloud cloud(cloudName, mesh, args.found("newParameters"));
 
     const clockTime runClock;
     label step = 0;

@@ -196,14 +196,26 @@ Foam::label Foam::wallStatistics::nImpactsTotal() const
 }
 
 
-void Foam::wallStatistics::writeState(dictionary& dict) const
+void Foam::wallStatistics::writeState(dictionary& dict, const bool total) const
 {
     forAll(patches_, slot)
     {
+        scalarList s(sums_[slot]);
+        scalarList a(angleHist_[slot]);
+        scalarList v(speedHist_[slot]);
+        if (total)
+        {
+            Pstream::listCombineGather(s, plusEqOp<scalar>());
+            Pstream::listCombineGather(a, plusEqOp<scalar>());
+            Pstream::listCombineGather(v, plusEqOp<scalar>());
+            Pstream::listCombineScatter(s);
+            Pstream::listCombineScatter(a);
+            Pstream::listCombineScatter(v);
+        }
         dictionary d;
-        d.add("sums", sums_[slot]);
-        d.add("impactAngle", angleHist_[slot]);
-        d.add("impactSpeed", speedHist_[slot]);
+        d.add("sums", s);
+        d.add("impactAngle", a);
+        d.add("impactSpeed", v);
         dict.add(mesh_.boundaryMesh()[patches_[slot]].name(), d);
     }
 }

@@ -148,8 +148,9 @@ public:
         //- Parcel impacts on all ranks
         label nImpactsTotal() const;
 
-        //- Raw sums for the restart state
-        void writeState(dictionary& dict) const;
+        //- Raw sums for the restart state: this rank's, or the totals over
+        //  all ranks (collective)
+        void writeState(dictionary& dict, const bool total) const;
         void readState(const dictionary& dict);
 
         //- Write the CSV files of the current time (master)

@@ -51,23 +51,141 @@ void Foam::DustyCloud<ParcelType>::calcCellLengths()
 
 
 template<class ParcelType>
-void Foam::DustyCloud<ParcelType>::readState()
+Foam::dictionary Foam::DustyCloud<ParcelType>::counters(const bool total) const
 {
-    const dictionary& c = state_.subOrEmptyDict("counters");
-    nInjected_ = c.getOrDefault<label>("injected", 0);
-    nDeposited_ = c.getOrDefault<label>("deposited", 0);
-    nLost_ = c.getOrDefault<label>("lost", 0);
-    nWallHits_ = c.getOrDefault<label>("wallHits", 0);
-    injectedMass_ = c.getOrDefault<scalar>("injectedMassThisRank", 0);
-    injectedEnergy_ = c.getOrDefault<scalar>("injectedEnergyThisRank", 0);
-    nEscaped_ = labelList(mesh_.boundaryMesh().size(), Zero);
-    if (c.found("escaped"))
+    labelList escaped(nEscaped_);
+    label injected = nInjected_, deposited = nDeposited_, lost = nLost_;
+    label wallHits = nWallHits_;
+    scalar mass = injectedMass_, energy = injectedEnergy_;
+    if (total)
     {
-        const labelList e(c.get<labelList>("escaped"));
-        if (e.size() == nEscaped_.size())
+        Pstream::listCombineGather(escaped, plusEqOp<label>());
+        Pstream::listCombineScatter(escaped);
+        reduce(injected, sumOp<label>());
+        reduce(deposited, sumOp<label>());
+        reduce(lost, sumOp<label>());
+        reduce(wallHits, sumOp<label>());
+        reduce(mass, sumOp<scalar>());
+        reduce(energy, sumOp<scalar>());
+    }
+
+    dictionary c;
+    c.add("injected", injected);
+    c.add("deposited", deposited);
+    c.add("lost", lost);
+    c.add("wallHits", wallHits);
+    c.add("escaped", escaped);
+    c.add("injectedMass", mass);
+    c.add("injectedEnergy", energy);
+    return c;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::setCounters(const dictionary& c)
+{
+    nInjected_ = c.get<label>("injected");
+    nDeposited_ = c.get<label>("deposited");
+    nLost_ = c.get<label>("lost");
+    nWallHits_ = c.get<label>("wallHits");
+    injectedMass_ = c.get<scalar>("injectedMass");
+    injectedEnergy_ = c.get<scalar>("injectedEnergy");
+    const labelList e(c.get<labelList>("escaped"));
+    if (e.size() != nEscaped_.size())
+    {
+        FatalIOErrorInFunction(c)
+            << "escaped: counts of " << e.size() << " patches, the mesh has "
+            << nEscaped_.size() << " (not the mesh the state was written on)"
+            << exit(FatalIOError);
+    }
+    nEscaped_ = e;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::readState(const bool newParameters)
+{
+    const Time& runTime = mesh_.time();
+
+    // A restart: the start time was written by the solver (marked complete)
+    // or holds a state. A fresh start has neither.
+    const bool marked = isFile(runTime.timePath()/"uniform"/"writeComplete");
+    const bool restart =
+        returnReduce(marked || state_.found("counters"), orOp<bool>());
+    if (!restart)
+    {
+        return;
+    }
+
+    const bool complete =
+        state_.found("counters")
+     && state_.found("wallStatistics")
+     && state_.found("scenario");
+    if (!returnReduce(complete, andOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "Time " << runTime.timeName() << " is a written time of this"
+            << " case, but its cloud state " << state_.objectPath()
+            << (state_.size() ? " lacks its counters, wall statistics or"
+                " scenario record" : " is missing")
+            << " (on at least one rank): the run cannot continue from it"
+            << " exactly. Restart from an earlier time, or remove "
+            << runTime.timeName() << " and later times." << exit(FatalError);
+    }
+
+    const List<string> diffs
+    (
+        scenario_.differences(state_.subDict("scenario"))
+    );
+    if (diffs.size())
+    {
+        if (!newParameters)
         {
-            nEscaped_ = e;
+            FatalIOErrorInFunction(properties_)
+                << "Time " << runTime.timeName() << " was made with other"
+                << " inputs than the case's now; changed entries"
+                << " (written -> now):" << nl;
+            for (const string& d : diffs)
+            {
+                FatalIOError << "    " << d.c_str() << nl;
+            }
+            FatalIOError
+                << "Start afresh (Allclean; or remove the later times and"
+                << " start from the first), or continue with the new inputs"
+                << " explicitly: dustyParcelFoam -newParameters"
+                << exit(FatalIOError);
         }
+        Warning
+            << "Continuing time " << runTime.timeName() << " with new inputs"
+            << " (-newParameters); changed entries (written -> now):" << nl;
+        for (const string& d : diffs)
+        {
+            Warning << "    " << d.c_str() << nl;
+        }
+        Warning << endl;
+    }
+
+    // Every rank continues its own counters when it reads the state it
+    // wrote itself (same ranks, same decomposition); otherwise (a
+    // reconstructed or re-decomposed case) the totals go to the master
+    bool own =
+        Pstream::parRun()
+     && state_.found("thisRank")
+     && state_.get<label>("nProcs") == Pstream::nProcs()
+     && state_.get<label>("rank") == Pstream::myProcNo()
+     && state_.subDict("thisRank").get<label>("nCells") == mesh_.nCells();
+    reduce(own, andOp<bool>());
+
+    if (own)
+    {
+        const dictionary& r = state_.subDict("thisRank");
+        setCounters(r.subDict("counters"));
+        wallStatistics_.readState(r.subDict("wallStatistics"));
+    }
+    else if (Pstream::master())
+    {
+        setCounters(state_.subDict("counters"));
+        wallStatistics_.readState(state_.subDict("wallStatistics"));
     }
 }
 
@@ -75,7 +193,7 @@ void Foam::DustyCloud<ParcelType>::readState()
 template<class ParcelType>
 void Foam::DustyCloud<ParcelType>::writeState() const
 {
-    IOdictionary& s = const_cast<IOdictionary&>(state_);
+    localIOdictionary& s = const_cast<localIOdictionary&>(state_);
 
     // Full precision, whatever writePrecision, from here on: dictionary::add
     // and set format their values with it, and a restart must continue the
@@ -83,21 +201,30 @@ void Foam::DustyCloud<ParcelType>::writeState() const
     const unsigned int precision = IOstream::defaultPrecision();
     IOstream::defaultPrecision(std::numeric_limits<scalar>::max_digits10);
 
-    dictionary c;
-    c.add("injected", nInjected_);
-    c.add("deposited", nDeposited_);
-    c.add("lost", nLost_);
-    c.add("wallHits", nWallHits_);
-    c.add("escaped", nEscaped_);
-    c.add("injectedMass", returnReduce(injectedMass_, sumOp<scalar>()));
-    c.add("injectedEnergy", returnReduce(injectedEnergy_, sumOp<scalar>()));
-    c.add("injectedMassThisRank", injectedMass_);
-    c.add("injectedEnergyThisRank", injectedEnergy_);
-    s.set("counters", c);
+    // The totals over all ranks (read by a run on another number of ranks
+    // and by the post-processing of a reconstructed case)
+    s.set("nProcs", Pstream::nProcs());
+    s.set("rank", Pstream::myProcNo());
+    s.set("counters", counters(true));
+    {
+        dictionary ws;
+        wallStatistics_.writeState(ws, true);
+        s.set("wallStatistics", ws);
+    }
 
-    dictionary ws;
-    wallStatistics_.writeState(ws);
-    s.set("wallStatistics", ws);
+    // This rank's own share (continued by the same ranks)
+    if (Pstream::parRun())
+    {
+        dictionary r;
+        r.add("nCells", mesh_.nCells());
+        r.add("counters", counters(false));
+        dictionary ws;
+        wallStatistics_.writeState(ws, false);
+        r.add("wallStatistics", ws);
+        s.set("thisRank", r);
+    }
+
+    s.set("scenario", scenario_.dict());
 
     s.instance() = mesh_.time().timeName();
     s.regIOobject::write();
@@ -112,7 +239,8 @@ template<class ParcelType>
 Foam::DustyCloud<ParcelType>::DustyCloud
 (
     const word& cloudName,
-    const fvMesh& mesh
+    const fvMesh& mesh,
+    const bool newParameters
 )
 :
     Cloud<ParcelType>(mesh, cloudName, false),
@@ -143,6 +271,7 @@ Foam::DustyCloud<ParcelType>::DustyCloud
         )
     ),
     gas_(mesh, properties_.subOrEmptyDict("frozenGas")),
+    scenario_(properties_, mesh.time(), gas_.U(), gas_.p(), gas_.T(), gas_.rho()),
     maxCo_(properties_.getOrDefault<scalar>("maxCo", 0.3)),
     maxSubSteps_(properties_.getOrDefault<label>("maxSubSteps", 10000)),
     cellLength_(),
@@ -159,7 +288,7 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     nDeposited_(0),
     nLost_(0),
     nWallHits_(0),
-    nEscaped_(mesh.boundaryMesh().size(), Zero),
+    nEscaped_(mesh.boundaryMesh().nNonProcessor(), Zero),
     injectedMass_(0),
     injectedEnergy_(0),
     nLostWarnings_(0),
@@ -193,8 +322,7 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     }
 
     calcCellLengths();
-    readState();
-    wallStatistics_.readState(state_.subOrEmptyDict("wallStatistics"));
+    readState(newParameters);
 
     injection_.reset
     (
@@ -434,9 +562,7 @@ bool Foam::DustyCloud<ParcelType>::finished() const
 template<class ParcelType>
 void Foam::DustyCloud<ParcelType>::info(const scalar stepWallTime) const
 {
-    labelList escaped(nEscaped_);
-    Pstream::listCombineGather(escaped, plusEqOp<label>());
-    Pstream::listCombineScatter(escaped);
+    const labelList escaped(counters(true).template get<labelList>("escaped"));
 
     Info<< "Cloud " << cloudName_
         << ": injected " << nInjectedTotal()

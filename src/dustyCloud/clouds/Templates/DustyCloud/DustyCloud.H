@@ -61,7 +61,9 @@ SourceFiles
 #include "Cloud.H"
 #include "fvMesh.H"
 #include "IOdictionary.H"
+#include "localIOdictionary.H"
 #include "frozenGas.H"
+#include "cloudScenario.H"
 #include "dragModel.H"
 #include "liftModel.H"
 #include "torqueModel.H"
@@ -105,10 +107,14 @@ private:
         //- constant/<cloudName>Properties
         IOdictionary properties_;
 
-        //- Run state: counters, injection state (uniform/lagrangian/<cloud>)
-        IOdictionary state_;
+        //- Run state: counters, injection state (uniform/lagrangian/<cloud>),
+        //  one file per rank
+        localIOdictionary state_;
 
         frozenGas gas_;
+
+        //- What this run is made with (compared at a restart)
+        cloudScenario scenario_;
 
         scalar maxCo_;
 
@@ -138,6 +144,9 @@ private:
         label nDeposited_;
         label nLost_;
         label nWallHits_;
+
+        //- Parcels escaped per non-processor patch (the patches every rank
+        //  has, in the same order)
         labelList nEscaped_;
 
         //- Mass and kinetic energy of the real particles injected [kg, J]
@@ -155,7 +164,14 @@ private:
 
         void calcCellLengths();
 
-        void readState();
+        //- Check the start time's state (a complete time must have one, made
+        //  with the same inputs) and take over its counters and sums
+        void readState(const bool newParameters);
+
+        //- This rank's counters (or the totals over all ranks)
+        dictionary counters(const bool total) const;
+
+        void setCounters(const dictionary& c);
 
         void writeState() const;
 
@@ -171,8 +187,15 @@ public:
 
     // Constructors
 
-        //- Construct from the mesh; read parcels of the current time if any
-        DustyCloud(const word& cloudName, const fvMesh& mesh);
+        //- Construct from the mesh; read parcels of the current time if any.
+        //  A restart whose inputs differ from those its state was made with
+        //  stops with the differences named, unless newParameters
+        DustyCloud
+        (
+            const word& cloudName,
+            const fvMesh& mesh,
+            const bool newParameters = false
+        );
 
 
     //- Destructor
