@@ -39,8 +39,10 @@ CASE = "validation/homogeneousCooling"
 
 
 def set_entries(case: Path, **entries: str) -> None:
-    for key, value in entries.items():
-        run(["foamDictionary", "constant/caseParameters", "-entry", key, "-set", value], cwd=case)
+    """Change caseParameters with the documented command (comments and digits kept)."""
+    if entries:
+        pairs = [word for item in entries.items() for word in item]
+        run(["python", "-m", "dustyfoam", "set", ".", "constant/caseParameters", *pairs], cwd=case)
 
 
 def run_case(case: Path, parallel: bool = False, **entries: str) -> tuple[C.CoolingParameters, dict]:

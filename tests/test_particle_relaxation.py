@@ -22,8 +22,10 @@ CASE = "validation/particleRelaxation"
 
 
 def set_entries(case: Path, **entries: str) -> None:
-    for key, value in entries.items():
-        run(["foamDictionary", "constant/caseParameters", "-entry", key, "-set", value], cwd=case)
+    """Change caseParameters with the documented command (comments and digits kept)."""
+    if entries:
+        pairs = [word for item in entries.items() for word in item]
+        run(["python", "-m", "dustyfoam", "set", ".", "constant/caseParameters", *pairs], cwd=case)
 
 
 def run_case(case: Path, **entries: str) -> tuple[R.RelaxationParameters, np.ndarray]:
@@ -91,7 +93,9 @@ def test_second_order_in_time_step(relax: Path, tmp_path: Path) -> None:
         # one cell along x: the step is the time step, no face crossings
         run(["foamDictionary", "system/blockMeshDict", "-entry", "blocks", "-set",
              "( hex (0 1 2 3 4 5 6 7) (1 1 1) simpleGrading (1 1 1) )"], cwd=case)
-        params, h = run_case(case, U="(150 0 0)", deltaT=f"{dt}", endTime="2e-3", maxCo="10")
+        # steps of 20-80 us: errors of ~1e-4-1e-3, above the verdict's default
+        params, h = run_case(case, U="(150 0 0)", deltaT=f"{dt}", endTime="2e-3", maxCo="10",
+                             tolerance="1e-2")
         ref = reference_at(params, h)
         errors.append(float(np.max(np.abs(h[:, 4] - ref[:, 3]))))
     orders = [math.log2(errors[i] / errors[i + 1]) for i in range(len(errors) - 1)]

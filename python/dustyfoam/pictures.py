@@ -1,6 +1,6 @@
 """Pictures of the particle cases (pyvista off-screen, matplotlib).
 
-``python -m dustyfoam.pictures <case> [--time T] [--label NAME]`` writes
+``python -m dustyfoam pictures <case> [--time T] [--label NAME]`` writes
 
 - ``postProcessing/pictures/mach_particles_<T>.png``: the Mach number of the
   frozen gas with the parcels at time T (default: the written time with the
@@ -130,12 +130,19 @@ def energy_loss_plot(cases: dict[str, Path], out: Path, theta_max: float = 90.0)
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m dustyfoam.pictures")
-    parser.add_argument("case", type=Path)
-    parser.add_argument("--time", type=float, default=None)
-    parser.add_argument("--label", default=None)
-    args = parser.parse_args(argv)
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The command line of ``python -m dustyfoam pictures``."""
+    parser.add_argument("case", type=Path, nargs="?", default=Path("."),
+                        help="a particle case after its run (default: .)")
+    parser.add_argument("--time", type=float, default=None,
+                        help="time of the parcels in the Mach picture"
+                             " (default: the written time with the most rebounded parcels)")
+    parser.add_argument("--label", default=None,
+                        help="legend label of the energy-loss curve (default: the case's name)")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Write the case's pictures and print their paths."""
     case = args.case.resolve()
     a = mach_particles_plot(case, args.time)
     b = energy_loss_plot({args.label or case.name: case},
@@ -143,6 +150,12 @@ def main(argv: list[str] | None = None) -> int:
     print(a)
     print(b)
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m dustyfoam pictures", description=__doc__.splitlines()[0])
+    add_arguments(parser)
+    return run(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

@@ -16,8 +16,8 @@ This module reads them, evaluates the paper's statements of its section 3
 
 Usage::
 
-    python -m dustyfoam.rebound plot  <postProcessing/reboundStatistics> [-o DIR]
-    python -m dustyfoam.rebound check <postProcessing/reboundStatistics>
+    python -m dustyfoam rebound plot  <postProcessing/reboundStatistics> [--output DIR]
+    python -m dustyfoam rebound check <postProcessing/reboundStatistics>
 """
 
 from __future__ import annotations
@@ -336,18 +336,31 @@ def plot_all(directory: Path | str, out_dir: Path | str | None = None) -> list[P
     ]
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m dustyfoam.rebound", description=__doc__.splitlines()[0])
-    parser.add_argument("action", choices=("plot", "check"))
-    parser.add_argument("directory", type=Path, help="postProcessing/reboundStatistics of a case")
-    parser.add_argument("-o", "--output", type=Path, default=None, help="folder of the PNGs (plot)")
-    args = parser.parse_args(argv)
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The command line of ``python -m dustyfoam rebound``."""
+    parser.add_argument("action", choices=("plot", "check"),
+                        help="plot: means.png, modes.png, indicatrix2D.png (Figs. 4, 5, 7);"
+                             " check: the paper's statements of its section 3 as numbers (JSON)")
+    parser.add_argument("directory", type=Path,
+                        help="postProcessing/reboundStatistics of a reboundStatistics case")
+    parser.add_argument("-o", "--output", type=Path, default=None,
+                        help="folder of the PNGs (plot; default: DIRECTORY)")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Carry out ``rebound plot|check``."""
     if args.action == "plot":
         for p in plot_all(args.directory, args.output):
             print(p)
     else:
         print(json.dumps(statement_checks(args.directory), indent=2))
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m dustyfoam rebound", description=__doc__.splitlines()[0])
+    add_arguments(parser)
+    return run(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

@@ -12,15 +12,27 @@ equations independently (scipy, tight tolerances) with the correlations of
 
 so the C++ solver's output can be checked against it.
 
-Usage: ``python -m dustyfoam.relaxation parameters <case>``
+The verdict (``verdict <case>``, the last step of the case's Allrun) compares
+every parcel's velocity, spin and displacement with the reference and
+writes ``postProcessing/verdict.json`` and ``verdict.png``; its last line is
+``PASS`` or ``FAIL`` with the largest error and the tolerance (the entry
+``tolerance`` of ``constant/caseParameters``), and it exits non-zero on FAIL.
+
+Errors are relative: velocity ``max_t |U - U_ref| / |U_gas - U_0|``, spin
+``max_t |omega - omega_ref| / |omega_0|``, displacement
+``|dx - dx_ref| / |dx_ref|`` in the mesh's plane (x, y: the 2D mesh
+constrains the tracking, never the velocity) between the first and the last
+sample; a zero scale counts as 1 m/s, 1 rad/s, 1 m.
+
+Usage: ``python -m dustyfoam relaxation {parameters,verdict} <case>``
 """
 
 from __future__ import annotations
 
+import argparse
 import csv
 import json
 import math
-import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -56,6 +68,7 @@ class RelaxationParameters:
     deltaT_s: float = 0.0
     endTime_s: float = 0.0
     maxCo: float = 0.3
+    tolerance: float = 1e-4
     extra: dict[str, float] = field(default_factory=dict)
 
     @property
@@ -93,6 +106,7 @@ def read_parameters(case: Path) -> RelaxationParameters:
         deltaT_s=float(e["deltaT"]),
         endTime_s=float(e["endTime"]),
         maxCo=float(e["maxCo"]),
+        tolerance=float(e.get("tolerance", 1e-4)),
     )
 
 
@@ -170,13 +184,149 @@ def reference(
     return sol.y.T
 
 
+@dataclass
+class RelaxationVerdict:
+    """Largest relative errors of the run against the reference, and the verdict."""
+
+    velocity_error: float
+    spin_error: float
+    displacement_error: float
+    tolerance: float
+    parcels: int
+    samples: int
+
+    @property
+    def error(self) -> float:
+        return max(self.velocity_error, self.spin_error, self.displacement_error)
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.error <= self.tolerance)
+
+
+def _scale(value: float) -> float:
+    return value if value > 0.0 else 1.0
+
+
+def parcel_errors(
+    params: RelaxationParameters, h: NDArray[np.float64]
+) -> tuple[tuple[float, float, float], NDArray[np.float64]]:
+    """(velocity, spin, displacement) relative errors of one parcel's history, and its reference."""
+    t = np.concatenate([[0.0], h[:, 0]])
+    ref = reference(params, t, np.zeros(3))[1:]
+    u_scale = _scale(float(np.linalg.norm(np.subtract(params.U_m_s, params.U0_m_s))))
+    w_scale = _scale(float(np.linalg.norm(params.omega0_rad_s)))
+    e_u = float(np.max(np.linalg.norm(h[:, 4:7] - ref[:, 3:6], axis=1))) / u_scale
+    e_w = float(np.max(np.linalg.norm(h[:, 7:10] - ref[:, 6:9], axis=1))) / w_scale
+    # in the plane of the 2D mesh (x, y): the tracking is constrained to it
+    dx = h[-1, 1:3] - h[0, 1:3]
+    dx_ref = ref[-1, 0:2] - ref[0, 0:2]
+    e_x = float(np.linalg.norm(dx - dx_ref)) / _scale(float(np.linalg.norm(dx_ref)))
+    return (e_u, e_w, e_x), ref
+
+
+def plot_verdict(
+    params: RelaxationParameters, h: NDArray[np.float64], ref: NDArray[np.float64], out: Path
+) -> Path:
+    """Velocity and spin of one parcel against the reference, and the velocity error."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t_ms = h[:, 0] * 1e3
+    fig, (ax_u, ax_e) = plt.subplots(1, 2, figsize=(10, 3.8))
+    for k, name in enumerate(("x", "y", "z")):
+        if np.any(h[:, 4 + k]) or np.any(ref[:, 3 + k]):
+            ax_u.plot(t_ms, h[:, 4 + k], lw=2, label=f"$U_{name}$ dustyParcelFoam")
+            ax_u.plot(t_ms, ref[:, 3 + k], "k--", lw=1, label=f"$U_{name}$ reference")
+    ax_u.set_xlabel("t [ms]")
+    ax_u.set_ylabel("parcel velocity [m/s]")
+    spin = np.linalg.norm(ref[:, 6:9], axis=1)
+    if np.any(spin):
+        ax_w = ax_u.twinx()
+        ax_w.plot(t_ms, np.linalg.norm(h[:, 7:10], axis=1), color="tab:red", lw=2, label=r"$|\omega|$")
+        ax_w.plot(t_ms, spin, "r:", lw=1, label=r"$|\omega|$ reference")
+        ax_w.set_ylabel(r"$|\omega|$ [rad/s]")
+        ax_w.legend(loc="center right", fontsize=8)
+    ax_u.legend(loc="lower right", fontsize=8)
+    ax_u.grid(alpha=0.3)
+    u_scale = _scale(float(np.linalg.norm(np.subtract(params.U_m_s, params.U0_m_s))))
+    ax_e.semilogy(t_ms, np.maximum(np.linalg.norm(h[:, 4:7] - ref[:, 3:6], axis=1) / u_scale, 1e-16))
+    ax_e.axhline(params.tolerance, color="r", ls="--", label=f"tolerance {params.tolerance:g}")
+    ax_e.set_xlabel("t [ms]")
+    ax_e.set_ylabel(r"$|U - U_{ref}|\,/\,|U_{gas} - U_0|$")
+    ax_e.legend(fontsize=8)
+    ax_e.grid(alpha=0.3)
+    fig.suptitle(f"particle relaxation: d = {params.d_m * 1e6:g} μm, drag {params.drag},"
+                 f" lift {params.lift}, torque {params.torque}, dt = {params.deltaT_s:g} s")
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def verdict(case: Path) -> RelaxationVerdict:
+    """Compare every parcel of a finished run with the reference; write verdict.json/png."""
+    case = Path(case)
+    params = read_parameters(case)
+    histories = read_history(case)
+    if not histories:
+        raise RuntimeError(f"{case}: postProcessing/parcelHistory.csv has no rows")
+    errors = []
+    for h in histories.values():
+        e, ref = parcel_errors(params, h)
+        errors.append(e)
+    worst = np.max(np.array(errors), axis=0)
+    first = next(iter(histories.values()))
+    result = RelaxationVerdict(
+        float(worst[0]), float(worst[1]), float(worst[2]), params.tolerance,
+        len(histories), len(first),
+    )
+    plot_verdict(params, first, parcel_errors(params, first)[1], case / "postProcessing" / "verdict.png")
+    data = asdict(result) | {"error": result.error, "passed": result.passed}
+    (case / "postProcessing" / "verdict.json").write_text(json.dumps(data, indent=2) + "\n")
+    return result
+
+
+def print_verdict(v: RelaxationVerdict) -> None:
+    """The verdict's lines; the last one is PASS or FAIL."""
+    print(f"particle relaxation: {v.parcels} parcel(s), {v.samples} samples each, against the"
+          " reference ODE of eq. (6) (scipy LSODA, rtol 1e-10)")
+    print(f"  velocity     max |U - U_ref| / |U_gas - U_0|     = {v.velocity_error:.3e}")
+    print(f"  spin         max |omega - omega_ref| / |omega_0| = {v.spin_error:.3e}")
+    print(f"  displacement |dx - dx_ref| / |dx_ref| in (x, y)   = {v.displacement_error:.3e}")
+    print("  plot postProcessing/verdict.png, numbers postProcessing/verdict.json")
+    word = "PASS" if v.passed else "FAIL"
+    sign = "<=" if v.passed else ">"
+    print(f"{word}: particleRelaxation: max relative error {v.error:.3e} {sign} tolerance {v.tolerance:.3e}")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The command line of ``python -m dustyfoam relaxation``."""
+    parser.add_argument("action", choices=("parameters", "verdict"),
+                        help="parameters: write postProcessing/parameters.json (before the run);"
+                             " verdict: compare the run with the reference, PASS/FAIL")
+    parser.add_argument("case", type=Path, nargs="?", default=Path("."),
+                        help="the particleRelaxation case (default: .)")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Carry out ``relaxation parameters|verdict``; 1 on FAIL."""
+    if args.action == "parameters":
+        print(write_parameters(args.case))
+        return 0
+    v = verdict(args.case)
+    print_verdict(v)
+    return 0 if v.passed else 1
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = sys.argv[1:] if argv is None else argv
-    if len(args) != 2 or args[0] != "parameters":
-        print("usage: python -m dustyfoam.relaxation parameters <case>", file=sys.stderr)
-        return 2
-    print(write_parameters(Path(args[1])))
-    return 0
+    parser = argparse.ArgumentParser(prog="python -m dustyfoam relaxation",
+                                     description=__doc__.splitlines()[0])
+    add_arguments(parser)
+    return run(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

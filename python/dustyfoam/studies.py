@@ -3,7 +3,7 @@
 Each scenario is a copy of ``tutorials/cylinderM3/particles`` with entries of
 ``constant/cloudParameters`` changed, run on the frozen gas of a gas case.
 
-``python -m dustyfoam.studies [--gas DIR] [--out DIR] [--parcels N] [study ...]``
+``python -m dustyfoam studies [--gas DIR] [--out DIR] [--parcels N] [STUDY ...]``
 
 Studies: ``fig9`` (shapes without/with collisions, alpha 1e-3), ``fig10``
 (Delta E/E(theta), spheres and prisms, without/with collisions),
@@ -282,14 +282,60 @@ def study_stokes(gas: Path, out: Path, parcels: int) -> dict[str, object]:
     return result
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m dustyfoam.studies")
-    parser.add_argument("studies", nargs="*", default=["fig9", "fig10", "dilute", "fig11", "fig12", "stokes"])
-    parser.add_argument("--gas", type=Path, default=PARTICLES.parent / "gas")
-    parser.add_argument("--out", type=Path, default=PARTICLES.parent / "studies")
-    parser.add_argument("--parcels", type=int, default=4000)
-    parser.add_argument("--no-collisions", action="store_true", help="skip the dsmc scenarios")
-    args = parser.parse_args(argv)
+STUDIES: dict[str, str] = {
+    "fig9": "shapes (sphere, ellipsoid, cutPrism, prism) without/with collisions, alpha 1e-3 (Fig. 9)",
+    "fig10": "Delta E/E(theta) of spheres and prisms without/with collisions, alpha 1e-3 (Fig. 10)",
+    "dilute": "as fig10 at alpha 1e-4 (the paper: collisions play no role)",
+    "fig11": "the lognormal size laws, sigma 1.2 and 1.728 (Fig. 11, no run)",
+    "fig12": "monosized against polydisperse prisms (Fig. 12)",
+    "stokes": "1-10 um spheres: impacts, impact angle, Delta E/E against the Stokes number",
+}
+"""The studies, in the order they run by default, with what each shows."""
+
+
+def _run_study(name: str, gas: Path, out: Path, parcels: int, collisions: bool) -> dict[str, object]:
+    """One study's numbers (its PNGs are written under ``out``)."""
+    if name == "fig9":
+        return study_fig9(gas, out, parcels, collisions)
+    if name == "fig10":
+        return study_fig10(gas, out, parcels)
+    if name == "dilute":
+        return study_fig10(gas, out, parcels, alpha="1e-4", tag="dilute")
+    if name == "fig11":
+        return study_fig11(out)
+    if name == "fig12":
+        return study_fig12(gas, out, parcels)
+    if name == "stokes":
+        return study_stokes(gas, out, parcels)
+    raise SystemExit(f"unknown study {name}: choose from {', '.join(STUDIES)}")
+
+
+def study_list() -> str:
+    """The study names and what each shows, one a line (for --help)."""
+    return "\n".join(f"  {name:8s} {text}" for name, text in STUDIES.items())
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The command line of ``python -m dustyfoam studies``."""
+    parser.add_argument("studies", nargs="*", default=list(STUDIES), metavar="STUDY",
+                        help=f"studies to run (default: all): {', '.join(STUDIES)}")
+    parser.add_argument("--gas", type=Path, default=PARTICLES.parent / "gas",
+                        help="the converged gas case to freeze (default: tutorials/cylinderM3/gas)")
+    parser.add_argument("--out", type=Path, default=PARTICLES.parent / "studies",
+                        help="folder of the scenario cases, PNGs and <study>.json"
+                             " (default: tutorials/cylinderM3/studies)")
+    parser.add_argument("--parcels", type=int, default=4000,
+                        help="computational parcels per scenario (default: 4000)")
+    parser.add_argument("--no-collisions", action="store_true",
+                        help="skip the dsmc scenarios of fig9")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the chosen studies in turn; 2 for an unknown study name."""
+    unknown = [n for n in args.studies if n not in STUDIES]
+    if unknown:
+        print(f"unknown study {', '.join(unknown)}; the studies are:\n{study_list()}")
+        return 2
     gas = args.gas.resolve()
     if not time_dirs(gas)[1:]:
         raise SystemExit(f"no gas solution in {gas}: run its Allrun first")
@@ -297,24 +343,19 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     for name in args.studies:
         start = time.perf_counter()
-        if name == "fig9":
-            res = study_fig9(gas, out, args.parcels, not args.no_collisions)
-        elif name == "fig10":
-            res = study_fig10(gas, out, args.parcels)
-        elif name == "dilute":
-            res = study_fig10(gas, out, args.parcels, alpha="1e-4", tag="dilute")
-        elif name == "fig11":
-            res = study_fig11(out)
-        elif name == "fig12":
-            res = study_fig12(gas, out, args.parcels)
-        elif name == "stokes":
-            res = study_stokes(gas, out, args.parcels)
-        else:
-            raise SystemExit(f"unknown study {name}")
+        res = _run_study(name, gas, out, args.parcels, not args.no_collisions)
         res["wall_time_s"] = round(time.perf_counter() - start, 1)
         (out / f"{name}.json").write_text(json.dumps(res, indent=2) + "\n")
         print(f"{name}: {res['wall_time_s']} s -> {out}/{name}.json")
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m dustyfoam studies", description=__doc__.splitlines()[0],
+        epilog="studies:\n" + study_list(), formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_arguments(parser)
+    return run(parser.parse_args(argv))
 
 
 if __name__ == "__main__":
