@@ -231,3 +231,29 @@ def test_bad_entries_are_reported(cooling: Path, entry: str, value: str, name: s
         run(["./Allrun"], cwd=cooling)
     log = (cooling / "log.dustyParcelFoam").read_text()
     assert "FOAM FATAL IO ERROR" in log and name in log and value in log, log[-1500:]
+
+
+def test_verdict_pass_line_units_and_plot(cooling: Path) -> None:
+    import json
+
+    out = run(["./Allrun"], cwd=cooling).stdout.strip().splitlines()
+    assert out[-1].startswith("PASS: homogeneousCooling: max relative error"), out[-10:]
+    assert "tolerance 0.0424" in out[-1]  # 0.03 sqrt(16000/8000)
+    text = "\n".join(out)
+    assert "J per particle" in text and "m^2/s^2" in text
+    v = json.loads((cooling / "postProcessing" / "verdict.json").read_text())
+    params = C.read_parameters(cooling)
+    # the same temperature in both units: T/m
+    assert v["T_tr_m2_s2"][0] == pytest.approx(v["T_tr_J"][0] / params.mass, rel=1e-12)
+    assert v["T_tr_m2_s2"][0] == pytest.approx(100.0, rel=0.05)  # ~10 m/s per component
+    assert v["collisions_error"] < 0.02 and v["passed"]
+    assert (cooling / "postProcessing" / "verdict.png").stat().st_size > 10_000
+
+
+def test_verdict_fail_exits_non_zero(cooling: Path) -> None:
+    set_entries(cooling, tolerance="1e-5")
+    with pytest.raises(subprocess.CalledProcessError) as err:
+        run(["./Allrun"], cwd=cooling)
+    assert "FAIL: homogeneousCooling" in str(err.value.output)
+    last = (cooling / "log.python.verdict").read_text().strip().splitlines()[-1]
+    assert last.startswith("FAIL:") and "> tolerance" in last

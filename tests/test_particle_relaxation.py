@@ -9,6 +9,7 @@ lift, Dennis torque).
 from __future__ import annotations
 
 import math
+import subprocess
 from collections.abc import Callable
 from pathlib import Path
 
@@ -140,3 +141,35 @@ def test_out_of_plane_velocity_kept_on_2d_mesh(relax: Path) -> None:
     assert np.allclose(h[:, 3], 0.05, atol=1e-12)  # tracked in the plane
     assert np.max(np.abs(h[:, 6] - ref[:, 5])) < 1e-5 * 100.0  # Uz relaxes by drag
     assert h[-1, 6] > 0
+
+
+def test_verdict_pass_line_and_plot(relax: Path) -> None:
+    out = run(["./Allrun"], cwd=relax).stdout.strip().splitlines()
+    assert out[-1].startswith("PASS: particleRelaxation: max relative error"), out[-8:]
+    assert "tolerance 1.000e-04" in out[-1]
+    import json
+
+    v = json.loads((relax / "postProcessing" / "verdict.json").read_text())
+    assert v["passed"] and v["error"] < 1e-5 and v["velocity_error"] > 0
+    assert (relax / "postProcessing" / "verdict.png").stat().st_size > 10_000
+
+
+def test_verdict_fail_exits_non_zero(relax: Path) -> None:
+    set_entries(relax, tolerance="1e-9")
+    with pytest.raises(subprocess.CalledProcessError) as err:
+        run(["./Allrun"], cwd=relax)
+    assert "FAIL: particleRelaxation" in str(err.value.output)
+    last = (relax / "log.python.verdict").read_text().strip().splitlines()[-1]
+    assert last.startswith("FAIL:") and "> tolerance 1.000e-09" in last
+
+
+def test_changed_gas_reaches_the_run(relax: Path) -> None:
+    # a monatomic gas: the sound speed (Henderson's Mach) and the density
+    # change; the verdict's reference uses the new values, so a PASS means
+    # the solver read them (through constant/derivedParameters)
+    params, h = run_case(relax, gamma="1.6667", R="208.13")
+    assert params.gamma == 1.6667 and params.R == 208.13
+    air = R.RelaxationParameters(**{**params.__dict__, "gamma": 1.4, "R": 287.0})
+    (e_air, _, _), _ = R.parcel_errors(air, h)
+    (e_new, _, _), _ = R.parcel_errors(params, h)
+    assert e_new < 1e-4 < e_air / 10, (e_new, e_air)
