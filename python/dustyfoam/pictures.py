@@ -1,13 +1,25 @@
-"""Pictures of the particle cases (pyvista off-screen, matplotlib).
+"""Pictures of the particle cases (pyvista reads the case, matplotlib draws).
 
 ``python -m dustyfoam pictures <case> [--time T] [--label NAME]`` writes
 
 - ``postProcessing/pictures/mach_particles_<T>.png``: the Mach number of the
-  frozen gas with the parcels at time T (default: the written time with the
-  most rebounded parcels), incoming parcels black, rebounded ones coloured
-  by their number of wall impacts (as Fig. 9 of the paper);
-- ``postProcessing/pictures/energy_loss.png``: Delta E/E(theta) of the wall
-  statistics with the standard errors (as Fig. 10).
+  frozen gas (a slice of the 2D mesh) with the parcels at time T (default:
+  the written time with the most rebounded parcels), axes in mm, a 5 mm
+  scale bar, the cylinder's contour, incoming parcels black and rebounded
+  ones coloured by their number of wall impacts (1, 2, 3 or more), as the
+  paper's Fig. 9; the title names the case and the time, the caption line
+  the scenario (shapes, sizes, alpha_p_inf, collisions, wall model, gas
+  mesh) and the parcel counts;
+- ``postProcessing/pictures/energy_loss.png``: Delta E/E(theta), as Fig. 10:
+  left, the fraction of the cloud's incoming energy the wall takes in each
+  theta bin (``dustyfoam.particles.energy_loss_per_incoming``), with a band
+  of +-1 standard error; right, the mean Delta E/E per impact with its
+  standard error (diluted by slow repeated impacts, so lower).
+
+Standard error of the fraction of the incoming energy: the energy lost in a
+bin is a sum over its n parcel impacts, so its relative error is
+``sqrt(1/n + (s/m)^2)`` with ``m`` the mean Delta E/E per impact and ``s``
+its standard error (Poisson count and spread of the impacts).
 
 :func:`energy_loss_plot` overlays several cases (the figure studies).
 """
@@ -15,7 +27,10 @@
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import re
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -23,10 +38,24 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from numpy.typing import NDArray  # noqa: E402
 
-from dustyfoam.particles import read_wall_statistics, time_dirs  # noqa: E402
+from dustyfoam import dictedit  # noqa: E402
+from dustyfoam.particles import (  # noqa: E402
+    energy_loss_per_incoming,
+    read_wall_statistics,
+    time_dirs,
+)
 
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
+
+IMPACT_COLOURS = ("tab:red", "tab:orange", "gold")
+"""Rebounded parcels after 1, 2, 3 or more wall impacts."""
+
+
+# --------------------------------------------------------------------------- #
+# Reading the case
+# --------------------------------------------------------------------------- #
 
 
 def _reader(case: Path):  # type: ignore[no-untyped-def]
@@ -37,8 +66,22 @@ def _reader(case: Path):  # type: ignore[no-untyped-def]
     return pv.OpenFOAMReader(str(foam))
 
 
-def mach_number(case: Path, gamma: float = 1.4, R: float = 287.0) -> tuple[object, np.ndarray]:
-    """The gas mesh (pyvista) and its cell Mach number, from time 0."""
+def _number(case: Path, name: str, entry: str, default: float) -> float:
+    """A plain number of a case dictionary (the default where absent)."""
+    path = case / "constant" / name
+    try:
+        return float(dictedit.get_entry(path.read_text(), entry))
+    except (OSError, ValueError):
+        return default
+
+
+def mach_number(case: Path, gamma: float | None = None, R: float | None = None) -> tuple[object, np.ndarray]:
+    """The gas mesh (pyvista) and its cell Mach number, from time 0.
+
+    gamma and R default to the case's constant/caseParameters (1.4, 287).
+    """
+    gamma = _number(case, "caseParameters", "gamma", 1.4) if gamma is None else gamma
+    R = _number(case, "caseParameters", "R", 287.0) if R is None else R
     reader = _reader(case)
     reader.set_active_time_value(reader.time_values[0])
     reader.enable_all_cell_arrays()
@@ -80,54 +123,252 @@ def busiest_time(case: Path) -> float:
     return best
 
 
-def mach_particles_plot(case: Path, time: float | None = None, out: Path | None = None) -> Path:
-    """Mach field with the parcels overlaid (Fig. 9)."""
-    import pyvista as pv
+# --------------------------------------------------------------------------- #
+# The scenario, in words
+# --------------------------------------------------------------------------- #
 
-    t = busiest_time(case) if time is None else time
+
+@dataclass
+class Scenario:
+    """What a particle case is, as the caption of its pictures says it."""
+
+    shapes: str
+    sizes: str
+    alpha: str
+    collisions: str
+    wall: str
+    gas: str
+
+    def caption(self) -> str:
+        return (f"{self.shapes}, {self.sizes}, α_p∞ = {self.alpha}, {self.collisions},"
+                f" wall {self.wall}; gas: {self.gas}")
+
+
+def _subdict(text: str) -> dict[str, str]:
+    """``{ a 1; b 2; }`` (comments allowed) as {a: '1', b: '2'}."""
+    inner = text.strip()
+    inner = inner[1:-1] if inner.startswith("{") and inner.endswith("}") else inner
+    try:
+        entries = dictedit.parse(inner)
+    except dictedit.DictEditError:
+        return {}
+    return {e.keyword: inner[e.value_start:e.value_end].strip() for e in entries}
+
+
+def _micrometres(value: str) -> str:
+    try:
+        return f"{float(value) * 1e6:g} μm"
+    except ValueError:
+        return value
+
+
+def describe_shapes(fractions: str) -> str:
+    """``{ sphere 1; prism 1; }`` -> 'sphere + prism (1:1)'; one shape -> 'prisms'."""
+    parts = {k: v for k, v in _subdict(fractions).items() if float(v) > 0}
+    if len(parts) == 1:
+        return next(iter(parts)) + "s"
+    return " + ".join(parts) + f" ({':'.join(f'{float(v):g}' for v in parts.values())})"
+
+
+def describe_sizes(size: str) -> str:
+    """The size distribution's sub-dictionary in words."""
+    d = _subdict(size)
+    if d.get("type") == "lognormal":
+        return f"lognormal sizes, d_pm = {_micrometres(d.get('mostProbable', '?'))}, σ = {d.get('sigma', '?')}"
+    return f"d = {_micrometres(d.get('d', '?'))}"
+
+
+def describe_gas(gas_case: Path, cells: int | None) -> str:
+    """The gas mesh level and cell count (gasSummary.json, the mesh log)."""
+    level = "unknown"
+    summary = gas_case / "postProcessing" / "gasSummary.json"
+    if summary.is_file():
+        level = str(json.loads(summary.read_text()).get("level", "unknown"))
+    log = gas_case / "log.dustyfoam-mesh"
+    if level == "unknown" and log.is_file():
+        m = re.search(r"level (\w+)", log.read_text())
+        level = m.group(1) if m else level
+    size = f"{cells:,} cells".replace(",", " ") if cells else "cells unknown"
+    return f"{level} mesh ({size})" if level != "unknown" else f"mesh of {size}"
+
+
+def _cells(case: Path) -> int | None:
+    owner = case / "constant" / "polyMesh" / "owner"
+    if not owner.is_file():
+        return None
+    with open(owner, "rb") as f:
+        head = f.read(2000).decode("latin-1")
+    m = re.search(r"nCells:\s*(\d+)", head)
+    return int(m.group(1)) if m else None
+
+
+def scenario(case: Path) -> Scenario:
+    """The scenario of a particle case from its constant/cloudParameters."""
+    text = (case / "constant" / "cloudParameters").read_text()
+
+    def entry(name: str, default: str = "?") -> str:
+        try:
+            return dictedit.get_entry(text, name)
+        except dictedit.DictEditError:
+            return default
+
+    model = entry("collisionModel", "none")
+    collisions = ("no collisions" if model == "none"
+                  else f"{model} collisions (a_pn {entry('apn')}, a_pt {entry('apt')})")
+    gas_case = Path(entry("gasCase", '"../gas"').strip('"'))
+    if not gas_case.is_absolute():
+        gas_case = case / gas_case
+    return Scenario(
+        shapes=describe_shapes(entry("shapeFractions", "{ sphere 1; }")),
+        sizes=describe_sizes(entry("sizeDistribution", "{ type fixed; }")),
+        alpha=entry("volumeFraction"),
+        collisions=collisions,
+        wall=entry("wallInteraction"),
+        gas=describe_gas(gas_case, _cells(case)),
+    )
+
+
+# --------------------------------------------------------------------------- #
+# The Mach field with the parcels (Fig. 9)
+# --------------------------------------------------------------------------- #
+
+
+def _mach_slice(case: Path) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64]]:
+    """Points (x, y) [m], triangles and their Mach number on the mesh's mid-plane."""
     mesh, mach = mach_number(case)
     mesh.cell_data["Mach"] = mach
+    z = 0.5 * (mesh.bounds[4] + mesh.bounds[5])
+    cut = mesh.slice(normal="z", origin=(0.0, 0.0, z)).triangulate()
+    tri = np.asarray(cut.regular_faces)
+    return np.asarray(cut.points)[:, :2], tri, np.asarray(cut.cell_data["Mach"])
+
+
+def _draw_parcels(ax: plt.Axes, x: NDArray[np.float64], impacts: NDArray[np.float64]) -> dict[str, int]:
+    """Incoming parcels black, rebounded ones by impact count; the counts."""
+    counts = {"incoming": int((impacts == 0).sum()), "rebounded": int((impacts > 0).sum())}
+    if len(x) == 0:
+        return counts
+    mm = x[:, :2] * 1e3
+    if counts["incoming"]:
+        ax.scatter(*mm[impacts == 0].T, s=0.6, c="black", lw=0, label=f"incoming ({counts['incoming']})")
+    for k, colour in enumerate(IMPACT_COLOURS, start=1):
+        sel = impacts == k if k < len(IMPACT_COLOURS) else impacts >= k
+        if sel.any():
+            label = f"{k}{'+' if k == len(IMPACT_COLOURS) else ''} wall impact{'s' if k > 1 else ''}"
+            ax.scatter(*mm[sel].T, s=2.5, c=colour, lw=0, label=f"{label} ({int(sel.sum())})")
+    return counts
+
+
+def _scale_bar(ax: plt.Axes, length_mm: float = 5.0) -> None:
+    from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
+
+    ax.add_artist(AnchoredSizeBar(ax.transData, length_mm, f"{length_mm:g} mm", "lower left",
+                                  pad=0.6, color="black", frameon=True, size_vertical=0.3))
+
+
+def mach_particles_plot(case: Path, time: float | None = None, out: Path | None = None) -> Path:
+    """Mach field with the parcels overlaid (Fig. 9): axes in mm, scale bar, caption."""
+    case = Path(case)
+    t = busiest_time(case) if time is None else time
+    points, tri, mach = _mach_slice(case)
     x, impacts = parcels_at(case, t)
     out = out or case / "postProcessing" / "pictures" / f"mach_particles_{t:g}.png"
     out.parent.mkdir(parents=True, exist_ok=True)
 
-    plotter = pv.Plotter(off_screen=True, window_size=(900, 1100))
-    plotter.add_mesh(mesh, scalars="Mach", cmap="viridis", show_scalar_bar=True,
-                     scalar_bar_args={"title": "Mach"})
+    width_mm = np.ptp(points[:, 0]) * 1e3
+    height_mm = np.ptp(points[:, 1]) * 1e3
+    fig, ax = plt.subplots(figsize=(min(12.0, max(5.6, 6.8 * width_mm / height_mm + 2.6)), 8.6))
+    shade = ax.tripcolor(points[:, 0] * 1e3, points[:, 1] * 1e3, tri, facecolors=mach,
+                         cmap="viridis", shading="flat", rasterized=True)
+    fig.colorbar(shade, ax=ax, label="Mach number of the gas", shrink=0.8, pad=0.02)
+    radius_mm = 0.5e3 * _number(case, "caseParameters", "D", 0.02)
+    ax.add_patch(plt.Circle((0, 0), radius_mm, fill=True, fc="0.85", ec="black", lw=0.8))
+    counts = _draw_parcels(ax, x, impacts)
+    _scale_bar(ax)
+    ax.set_aspect("equal")
+    ax.set_xlim(points[:, 0].min() * 1e3, points[:, 0].max() * 1e3)
+    ax.set_ylim(points[:, 1].min() * 1e3, points[:, 1].max() * 1e3)
+    ax.set_xlabel("x [mm] (free stream along +x)")
+    ax.set_ylabel("y [mm]")
+    fig.suptitle(f"{case.name}: Mach number of the frozen gas and the parcels at t = {t * 1e3:g} ms",
+                 fontsize=10)
     if len(x):
-        lift = np.array([0.0, 0.0, 1e-3])  # in front of the slice
-        incoming = x[impacts == 0] + lift
-        rebounded = x[impacts > 0] + lift
-        if len(incoming):
-            plotter.add_points(incoming, color="black", point_size=2, render_points_as_spheres=False)
-        if len(rebounded):
-            plotter.add_points(rebounded, color="red", point_size=3, render_points_as_spheres=False)
-    plotter.view_xy()
-    plotter.add_text(f"{case.name}: t = {t:g} s (black: incoming, red: rebounded)", font_size=10)
-    plotter.screenshot(str(out))
-    plotter.close()
+        ax.legend(loc="upper left", fontsize=7, markerscale=4, framealpha=0.8)
+    caption = (f"{scenario(case).caption()}\n{len(x)} parcels in flight: {counts['incoming']} incoming"
+               f" (black), {counts['rebounded']} rebounded (coloured by their wall impacts)")
+    fig.text(0.5, 0.01, caption, ha="center", va="bottom", fontsize=7.5, wrap=True)
+    fig.tight_layout(rect=(0, 0.05, 1, 0.98))
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
     return out
 
 
+# --------------------------------------------------------------------------- #
+# Delta E/E(theta) (Fig. 10)
+# --------------------------------------------------------------------------- #
+
+
+@dataclass
+class EnergyLoss:
+    """Delta E/E(theta) of one case: both measures with their standard errors."""
+
+    theta_deg: NDArray[np.float64]
+    incoming: NDArray[np.float64]
+    incoming_stderr: NDArray[np.float64]
+    per_impact: NDArray[np.float64]
+    per_impact_stderr: NDArray[np.float64]
+    parcels: NDArray[np.float64]
+
+
+def energy_loss(case: Path) -> EnergyLoss:
+    """Both Delta E/E(theta) measures of a case, with the standard errors."""
+    b = read_wall_statistics(case)
+    _, incoming = energy_loss_per_incoming(case)
+    n = np.maximum(b.parcels, 1.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        spread = np.where(b.mean_dE_over_E > 0, b.stderr_dE_over_E / b.mean_dE_over_E, 0.0)
+    rel = np.where(b.parcels > 0, np.sqrt(1.0 / n + spread**2), 0.0)
+    return EnergyLoss(b.theta_deg, incoming, incoming * rel, b.mean_dE_over_E,
+                      b.stderr_dE_over_E, b.parcels)
+
+
 def energy_loss_plot(cases: dict[str, Path], out: Path, theta_max: float = 90.0) -> Path:
-    """Delta E/E(theta) with standard errors for several cases (Fig. 10)."""
-    fig, ax = plt.subplots(figsize=(6, 4))
+    """Delta E/E(theta) of several cases: fraction of the incoming energy, mean per impact."""
+    fig, (ax_in, ax_mean) = plt.subplots(1, 2, figsize=(10.5, 4.4), sharex=True)
     for label, case in cases.items():
-        b = read_wall_statistics(case)
-        ok = (b.parcels > 0) & (b.theta_deg <= theta_max)
-        ax.errorbar(b.theta_deg[ok], b.mean_dE_over_E[ok], yerr=b.stderr_dE_over_E[ok],
-                    marker="o", ms=3, capsize=2, label=label)
-    ax.set_xlabel(r"$\theta$ [deg]")
-    ax.set_ylabel(r"$\Delta E/E$")
-    ax.set_xlim(0, theta_max)
-    ax.set_ylim(bottom=0)
-    ax.grid(alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
+        e = energy_loss(Path(case))
+        ok = (e.parcels > 0) & (e.theta_deg <= theta_max)
+        (line,) = ax_in.plot(e.theta_deg[ok], e.incoming[ok], "o-", ms=3, label=label)
+        ax_in.fill_between(e.theta_deg[ok], (e.incoming - e.incoming_stderr)[ok],
+                           (e.incoming + e.incoming_stderr)[ok], color=line.get_color(), alpha=0.25, lw=0)
+        ax_mean.errorbar(e.theta_deg[ok], e.per_impact[ok], yerr=e.per_impact_stderr[ok],
+                         marker="o", ms=3, capsize=2, color=line.get_color(), label=label)
+    ax_in.set_ylabel(r"$\Delta E/E$: energy lost / incoming energy (bin's strip)")
+    ax_in.set_title("fraction of the incoming energy taken by the wall (±1 s.e.)", fontsize=9)
+    ax_mean.set_ylabel(r"mean $\Delta E/E$ per impact")
+    ax_mean.set_title("mean per impact (diluted by slow repeated impacts)", fontsize=9)
+    for ax in (ax_in, ax_mean):
+        ax.set_xlabel(r"$\theta$ from the stagnation point [deg]")
+        ax.set_xlim(0, theta_max)
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    if len(cases) == 1:
+        case = Path(next(iter(cases.values())))
+        fig.suptitle(f"{case.name}: wall energy loss ΔE/E(θ)", fontsize=10)
+        fig.text(0.5, 0.01, scenario(case).caption(), ha="center", va="bottom", fontsize=7.5)
+        fig.tight_layout(rect=(0, 0.04, 1, 1))
+    else:
+        fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)
     plt.close(fig)
     return out
+
+
+# --------------------------------------------------------------------------- #
+# Command line
+# --------------------------------------------------------------------------- #
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -138,7 +379,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="time of the parcels in the Mach picture"
                              " (default: the written time with the most rebounded parcels)")
     parser.add_argument("--label", default=None,
-                        help="legend label of the energy-loss curve (default: the case's name)")
+                        help="legend label of the energy-loss curves (default: the case's name)")
 
 
 def run(args: argparse.Namespace) -> int:
