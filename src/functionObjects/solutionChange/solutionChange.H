@@ -1,0 +1,256 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::functionObjects::solutionChange
+
+Group
+    grpUtilitiesFunctionObjects
+
+Description
+    Steady-state monitor and stop criterion on the solution itself, for
+    pseudo-time marching (local time stepping) to a steady state.
+
+    At every execution it computes, for each field f of the list (scalar or
+    vector), the relative L2 norm of its change over the last iteration,
+
+    \f[
+        \epsilon_f = \sqrt{\frac{\sum_i V_i |f_i - f_i^{o}|^2}
+                               {\sum_i V_i |f_i|^2}}
+    \f]
+
+    (f^o: the field at the start of the iteration), and how many orders of
+    magnitude it has fallen from the largest value seen in the run,
+    log10(max epsilon_f/epsilon_f). The run is steady, and is ended with a
+    final write, once
+
+    - every field has fallen by at least \c orders, and
+    - every monitored quantity (a result of another function object, e.g.
+      forceCoeffs' Cd) has stayed within its \c tolerance of its mean over
+      the last \c window iterations (every sample of the window, so a limit
+      cycle larger than the tolerance never passes).
+
+    Every \c progressInterval iterations it logs one line with the change
+    of each field, the monitored values, and an estimate of the iterations
+    left: the orders still missing divided by the rate at which the worst
+    field has been falling over the last \c window iterations (least
+    squares). Each execution appends a row to
+    postProcessing/<name>/<startTime>/solutionChange.dat.
+
+    The maxima are kept in the function object properties, so a restarted
+    run measures against the same reference.
+
+    Place it after the function objects whose results it monitors (they are
+    executed in order); give them the same executeInterval, and give it a
+    writeControl equal to its executeControl (the function object wrapper
+    executes it again at every write otherwise).
+
+Usage
+    \verbatim
+    steadyState
+    {
+        type            solutionChange;
+        libs            ("libdustyFunctionObjects.so");
+        executeControl  timeStep;
+        executeInterval 10;
+        writeControl    timeStep;
+        writeInterval   10;
+
+        fields          (rho rhoU rhoE);
+        orders          4;
+        window          500;       // iterations
+        progressInterval 500;      // iterations
+        nStartUp        200;       // iterations before a stop is allowed
+        monitors
+        {
+            drag
+            {
+                functionObject  forceCoeffs;
+                result          Cd;
+                tolerance       2e-4;
+            }
+        }
+    }
+    \endverbatim
+
+    \table
+        Property         | Description                          | Required | Default
+        fields           | volScalar/volVector fields to watch  | yes      |
+        orders           | orders of magnitude to fall, > 0     | yes      |
+        window           | iterations of the monitor window, > 0 | yes     |
+        progressInterval | iterations between progress lines    | no       | window
+        nStartUp         | iterations before a stop is allowed  | no       | window
+        monitors         | functionObject, result, tolerance    | no       | none
+    \endtable
+
+SourceFiles
+    solutionChange.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_solutionChange_H
+#define functionObjects_solutionChange_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "DynamicList.H"
+#include "Tuple2.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class solutionChange Declaration
+\*---------------------------------------------------------------------------*/
+
+class solutionChange
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private Data
+
+        //- Fields watched
+        wordList fieldNames_;
+
+        //- Orders of magnitude each field's change must fall
+        scalar orders_;
+
+        //- Iterations of the monitor and rate window
+        label window_;
+
+        //- Iterations between progress lines
+        label progressInterval_;
+
+        //- Iterations before a stop is allowed
+        label nStartUp_;
+
+        //- Monitored results: names, function objects, entries, tolerances
+        wordList monitorNames_;
+        wordList monitorObjects_;
+        wordList monitorResults_;
+        scalarList monitorTolerances_;
+
+        //- Largest relative change of each field so far
+        scalarList maxChange_;
+
+        //- Recent samples (iteration, value) of each monitor
+        List<DynamicList<Tuple2<label, scalar>>> monitorHistory_;
+
+        //- Recent samples (iteration, orders still missing, worst field)
+        DynamicList<Tuple2<label, scalar>> missingHistory_;
+
+        //- Iteration of the last progress line
+        label lastProgress_;
+
+
+    // Private Member Functions
+
+        //- Relative L2 change of a field of type Type; false if not there
+        template<class Type>
+        bool relativeChange(const word& fieldName, scalar& change) const;
+
+        //- Drop samples older than the window
+        static void trim
+        (
+            DynamicList<Tuple2<label, scalar>>& history,
+            const label oldest
+        );
+
+        //- Least-squares slope of the samples [1/iteration]
+        static scalar slope(const DynamicList<Tuple2<label, scalar>>& history);
+
+        //- Whether every sample of a monitor lies within its tolerance of
+        //  the window mean (and the window is full)
+        bool steadyMonitor(const label monitori, const label iteration) const;
+
+        //- Log one progress line
+        void progressLine
+        (
+            const label iteration,
+            const scalarList& change,
+            const scalar missing,
+            const scalarList& values
+        ) const;
+
+        //- Read a positive number, FatalIOError naming the entry otherwise
+        static scalar readPositive(const dictionary& dict, const word& key);
+
+        //- Output file header
+        void writeFileHeader(Ostream& os);
+
+        //- No copy construct
+        solutionChange(const solutionChange&) = delete;
+
+        //- No copy assignment
+        void operator=(const solutionChange&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("solutionChange");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        solutionChange
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~solutionChange() = default;
+
+
+    // Member Functions
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Measure, log, and end the run when steady
+        virtual bool execute();
+
+        //- Nothing to write (execute writes its row)
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
