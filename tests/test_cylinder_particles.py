@@ -113,7 +113,7 @@ def test_restart_equals_uninterrupted_run(cylinder: Path, tmp_path: Path) -> Non
     assert a.parcels.sum() > 100
     np.testing.assert_array_equal(a.parcels, b.parcels)
     np.testing.assert_allclose(a.mean_dE_over_E, b.mean_dE_over_E, rtol=1e-9, atol=1e-12)
-    for field in ("U", "omega", "orientation", "nContacts"):
+    for field in ("U", "omega", "orientationW", "orientationV", "nContacts"):
         fa = (cylinder / "0.0003" / "lagrangian" / "cloud" / field).read_bytes()
         fb = (restart / "0.0003" / "lagrangian" / "cloud" / field).read_bytes()
         assert fa == fb, field

@@ -32,7 +32,7 @@ from dustyfoam.foamrun import run
 
 CASE = "cylinderM3/particles"
 END = "0.0003"
-FIELDS = ("U", "omega", "orientation", "nContacts", "nImpacts", "positions")
+FIELDS = ("U", "omega", "orientationW", "orientationV", "nContacts", "nImpacts", "positions")
 
 
 def _set(case: Path, file: str, **entries: str) -> None:

@@ -2,23 +2,31 @@
 
 Commands (``python -m dustyfoam.particles <command> ...``):
 
-``import-gas <gasCase> <case> [--time T]``
+``import-gas <gasCase> <case> [--time T] [--allow-unconverged]``
     Copy the gas case's mesh, thermophysical dictionaries and the fields
     U, p, T, rho of time T (default: the latest) into ``<case>/0``; the gas
-    case is only read. Stops with a message naming the time when it does
-    not exist.
+    case is only read. Everything is checked before anything is written:
+    the time exists, the gas summary says the run converged (unless
+    ``--allow-unconverged``), every field is complete (one value per cell)
+    and finite, and the particle case holds no results yet. The fields of
+    one gas state replace those of any earlier import as a whole (a
+    ``0/rho`` of an earlier import is removed when the new time has none).
+``check <case>``
+    Refuse unknown entries of ``constant/cloudParameters`` by name, with the
+    nearest valid one.
 ``summary <case>``
     Read ``postProcessing/wallStatistics/<latest>/<patch>.csv`` and the
-    cloud's counters and write ``postProcessing/particleSummary.json``.
+    cloud's counters (``postProcessing/cloud/<time>.json``, written by the
+    solver) and write ``postProcessing/particleSummary.json``.
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import difflib
 import json
 import math
-import re
 import shutil
 import sys
 from dataclasses import dataclass
@@ -48,11 +56,92 @@ def time_dirs(case: Path) -> list[str]:
     return sorted(names, key=float)
 
 
-def import_gas(gas_case: Path, case: Path, time: str = "latest") -> str:
-    """Copy mesh, thermo and the gas fields of ``time`` into ``case/0``."""
+CLOUD_PARAMETER_KEYS = (
+    "gasCase", "gasTime", "cloudLength", "cloudWidth", "volumeFraction", "nParcels",
+    "density", "sizeDistribution", "shapeFractions", "ratioDistribution", "bByA", "cByB",
+    "wallInteraction", "restitution", "rebound", "collisionModel", "apn", "apt",
+    "interpolation", "binWidth",
+)
+"""The entries of a particle case's ``constant/cloudParameters`` (its scenario)."""
+
+
+def check_cloud_parameters(case: Path) -> None:
+    """Refuse entries of ``constant/cloudParameters`` that are not scenario entries."""
+    from foamlib import FoamFile
+
+    path = case / "constant" / "cloudParameters"
+    if not path.is_file():
+        raise ParticleCaseError(f"{path}: missing")
+    keys = [k for k in FoamFile(path).keys() if k is not None and k != "FoamFile"]
+    unknown = [k for k in keys if k not in CLOUD_PARAMETER_KEYS]
+    if unknown:
+        hints = []
+        for k in unknown:
+            near = difflib.get_close_matches(k, CLOUD_PARAMETER_KEYS, n=1)
+            hints.append(f"{k!r}" + (f" (did you mean {near[0]!r}?)" if near else ""))
+        raise ParticleCaseError(
+            f"{path}: unknown entr{'y' if len(unknown) == 1 else 'ies'} " + ", ".join(hints)
+            + "; the entries are: " + ", ".join(CLOUD_PARAMETER_KEYS)
+        )
+
+
+def _n_cells(mesh: Path) -> int:
+    """Number of cells of a polyMesh (from the header note of ``owner``)."""
+    head = (mesh / "owner").read_bytes()[:2000].decode("latin-1")
+    for token in head.split():
+        if token.startswith("nCells:"):
+            return int(token.split(":")[1])
+    from foamlib import FoamFile
+
+    owner = np.asarray(FoamFile(mesh / "owner")[None])
+    return int(owner.max()) + 1
+
+
+def _check_gas_field(path: Path, n_cells: int) -> None:
+    """A gas field is readable, has one value per cell and is finite."""
+    from foamlib import FoamFieldFile
+
+    try:
+        values = np.asarray(FoamFieldFile(path).internal_field, dtype=float)
+    except Exception as err:  # noqa: BLE001 - any parse failure is a broken field
+        raise ParticleCaseError(f"gas field {path}: unreadable ({err.__class__.__name__}: {err})") from err
+    if values.ndim == 0:
+        return  # uniform
+    if values.shape[0] != n_cells:
+        raise ParticleCaseError(f"gas field {path}: {values.shape[0]} values for {n_cells} cells (truncated?)")
+    if not np.all(np.isfinite(values)):
+        raise ParticleCaseError(f"gas field {path}: {int(np.sum(~np.isfinite(values)))} values are not finite")
+
+
+def _check_gas_summary(gas_case: Path, allow_unconverged: bool) -> None:
+    summary_file = gas_case / "postProcessing" / "gasSummary.json"
+    if not summary_file.is_file():
+        raise ParticleCaseError(
+            f"gas case {gas_case}: no postProcessing/gasSummary.json (run the gas case's Allrun first;"
+            " the particle step never runs or writes the gas case)"
+        )
+    converged = json.loads(summary_file.read_text()).get("converged", False)
+    if not converged and not allow_unconverged:
+        raise ParticleCaseError(
+            f"gas case {gas_case}: its summary says converged: false; refusing an unsteady gas field"
+            " (--allow-unconverged takes it anyway)"
+        )
+
+
+def import_gas(
+    gas_case: Path, case: Path, time: str = "latest", allow_unconverged: bool = False, dry_run: bool = False
+) -> str:
+    """Copy mesh, thermo and the gas fields of ``time`` into ``case/0``: check all first, then write.
+
+    With ``dry_run`` only the checks of the gas are made (the particle case may have results).
+    """
     gas_case = gas_case.resolve()
+    case = case.resolve()
+    if gas_case == case or case in gas_case.parents:
+        raise ParticleCaseError(f"gasCase {gas_case}: is the particle case itself (or inside it)")
     if not (gas_case / "constant" / "polyMesh" / "owner").is_file():
         raise ParticleCaseError(f"gas case {gas_case}: no mesh in constant/polyMesh")
+    _check_gas_summary(gas_case, allow_unconverged)
     times = [t for t in time_dirs(gas_case) if float(t) > 0]
     if time == "latest":
         if not times:
@@ -66,20 +155,44 @@ def import_gas(gas_case: Path, case: Path, time: str = "latest") -> str:
     for f in GAS_FIELDS[:3]:
         if not (src / f).is_file():
             raise ParticleCaseError(f"gas field {f} missing in {src}")
+    n_cells = _n_cells(gas_case / "constant" / "polyMesh")
+    for f in GAS_FIELDS:
+        if (src / f).is_file():
+            _check_gas_field(src / f, n_cells)
+    if dry_run:
+        return time
+    results = [t for t in time_dirs(case) if float(t) > 0]
+    if results:
+        raise ParticleCaseError(
+            f"particle case {case} has results (times {', '.join(results[:3])}{' ...' if len(results) > 3 else ''}):"
+            " run its Allclean before importing another gas"
+        )
+
+    # Everything checked: stage the new state beside the case, then swap it in
+    stage = case / ".importGas"
+    if stage.exists():
+        shutil.rmtree(stage)
+    (stage / "0").mkdir(parents=True)
+    shutil.copytree(gas_case / "constant" / "polyMesh", stage / "polyMesh")
+    for f in GAS_FIELDS:
+        if (src / f).is_file():
+            shutil.copy2(src / f, stage / "0" / f)
 
     mesh_dst = case / "constant" / "polyMesh"
     if mesh_dst.exists():
         shutil.rmtree(mesh_dst)
-    shutil.copytree(gas_case / "constant" / "polyMesh", mesh_dst)
+    (stage / "polyMesh").rename(mesh_dst)
     for f in GAS_CONSTANT_FILES:
         if (gas_case / "constant" / f).is_file():
             shutil.copy2(gas_case / "constant" / f, case / "constant" / f)
-
     zero = case / "0"
     zero.mkdir(exist_ok=True)
     for f in GAS_FIELDS:
-        if (src / f).is_file():
-            shutil.copy2(src / f, zero / f)
+        if (stage / "0" / f).is_file():
+            (stage / "0" / f).replace(zero / f)
+        elif (zero / f).exists():
+            (zero / f).unlink()  # never mix two gas states
+    shutil.rmtree(stage)
     (case / "constant" / "gasSource").write_text(f"{gas_case}\n{time}\n")
     return time
 
@@ -114,28 +227,34 @@ def read_wall_statistics(case: Path, patch: str = "cylinder", time: str | None =
     return WallBins(**{k: np.array(cols[k]) for k in WallBins.__dataclass_fields__})
 
 
-_COUNTER = re.compile(
-    r"injected (\d+), in flight (\d+), escaped (\d+), deposited (\d+), lost (\d+), impacts (\d+)"
-)
+def read_counters(where: Path, time: str | None = None) -> dict[str, int]:
+    """The cloud's counters over all ranks at ``time`` (default: the latest written).
 
-
-def read_counters(log: Path) -> dict[str, int]:
-    """The last progress line of a dustyParcelFoam log."""
-    last = None
-    for line in log.read_text().splitlines():
-        m = _COUNTER.search(line)
-        if m:
-            last = m
-    if last is None:
-        raise ParticleCaseError(f"{log}: no progress line")
+    ``where`` is the case, or a file in it (e.g. its ``log.dustyParcelFoam``).
+    The solver writes them as ``postProcessing/cloud/<time>.json``.
+    """
+    case = where if where.is_dir() else where.parent
+    data = read_counters_json(case, time)
     keys = ("injected", "in_flight", "escaped", "deposited", "lost", "impacts")
-    return dict(zip(keys, map(int, last.groups())))
+    return {k: int(data[k]) for k in keys}
+
+
+def read_counters_json(case: Path, time: str | None = None) -> dict[str, float]:
+    """Everything of ``postProcessing/cloud/<time>.json`` (default: the latest time)."""
+    root = case / "postProcessing" / "cloud"
+    files = sorted(root.glob("*.json"), key=lambda p: float(p.stem)) if root.is_dir() else []
+    if not files:
+        raise ParticleCaseError(f"{case}: no counters written (postProcessing/cloud/<time>.json)")
+    f = root / f"{time}.json" if time is not None else files[-1]
+    if not f.is_file():
+        raise ParticleCaseError(f"{case}: no counters at time {time}")
+    return json.loads(f.read_text())
 
 
 def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     """Counters and wall statistics of a finished particle run."""
     bins = read_wall_statistics(case, patch)
-    counters = read_counters(case / "log.dustyParcelFoam")
+    counters = read_counters(case, time_dirs(case / "postProcessing" / "wallStatistics")[-1])
     w = bins.particles
     total = float(w.sum())
     mean_de = float((w * bins.mean_dE_over_E).sum() / total) if total > 0 else 0.0
@@ -154,18 +273,6 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     out = case / "postProcessing" / "particleSummary.json"
     out.write_text(json.dumps(result, indent=2) + "\n")
     return result
-
-
-def read_state(case: Path, time: str | None = None) -> dict[str, object]:
-    """The cloud's counters of the state written at ``time`` (default: the latest)."""
-    from foamlib import FoamFile
-
-    times = [t for t in time_dirs(case) if (case / t / "uniform" / "lagrangian" / "cloud" / "cloudState").is_file()]
-    if not times:
-        raise ParticleCaseError(f"{case}: no written cloud state")
-    t = time or times[-1]
-    state = FoamFile(case / t / "uniform" / "lagrangian" / "cloud" / "cloudState")
-    return dict(state["counters"])  # type: ignore[arg-type]
 
 
 def energy_loss_per_incoming(case: Path, patch: str = "cylinder") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -190,7 +297,7 @@ def energy_loss_per_incoming(case: Path, patch: str = "cylinder") -> tuple[NDArr
     theta0 = np.radians(np.array(cols["theta_min_deg"]))
     theta1 = np.radians(np.array(cols["theta_max_deg"]))
     lost = np.array(cols["energy_lost_J"])
-    energy = float(read_state(case, t)["injectedEnergy"])  # type: ignore[arg-type]
+    energy = float(read_counters_json(case, t)["injected_energy_J"])
     width = float(FoamFile(case / "constant" / "cloudParameters")["cloudWidth"])  # type: ignore[arg-type]
     radius = 0.5 * float(FoamFile(case / "constant" / "caseParameters")["D"])  # type: ignore[arg-type]
     strip = 2 * radius * np.abs(np.sin(np.minimum(theta1, np.pi / 2)) - np.sin(np.minimum(theta0, np.pi / 2)))
@@ -215,15 +322,26 @@ def main(argv: list[str] | None = None) -> int:
     p_imp = sub.add_parser("import-gas", help="copy the frozen gas into a particle case")
     p_imp.add_argument("gas_case", type=Path)
     p_imp.add_argument("case", type=Path)
-    p_imp.add_argument("--time", default="latest")
+    p_imp.add_argument("--time", default="latest", help="gas time to freeze (default: latest)")
+    p_imp.add_argument("--allow-unconverged", action="store_true",
+                       help="accept a gas case whose summary says converged: false")
+    p_imp.add_argument("--dry-run", action="store_true", help="check the gas case only, write nothing")
+    p_chk = sub.add_parser("check", help="refuse unknown entries of constant/cloudParameters")
+    p_chk.add_argument("case", type=Path)
     p_sum = sub.add_parser("summary", help="write postProcessing/particleSummary.json")
     p_sum.add_argument("case", type=Path)
     p_sum.add_argument("--patch", default="cylinder")
     args = parser.parse_args(argv)
     try:
         if args.command == "import-gas":
-            t = import_gas(args.gas_case, args.case, args.time)
-            print(f"gas of {args.gas_case} time {t} imported into {args.case}/0")
+            t = import_gas(args.gas_case, args.case, args.time, args.allow_unconverged, args.dry_run)
+            if args.dry_run:
+                print(f"gas of {args.gas_case} time {t}: can be imported")
+            else:
+                print(f"gas of {args.gas_case} time {t} imported into {args.case}/0")
+        elif args.command == "check":
+            check_cloud_parameters(args.case)
+            print(f"{args.case}/constant/cloudParameters: entries valid")
         else:
             print(json.dumps(summary(args.case, args.patch), indent=2))
     except ParticleCaseError as err:

@@ -46,6 +46,11 @@ Usage
     Options:
       - \par -cloud \<name\>
         Cloud name (default: cloud): reads constant/<name>Properties
+      - \par -checkInputs
+        Read the inputs as a fresh run from the first time would (mesh,
+        frozen gas, cloud, every model, the injection's candidates) and
+        stop without writing: the Allrun checks an edited scenario so
+        before it removes an earlier result
       - \par -newParameters
         Continue from a written time although the inputs it was made with
         (the expanded cloud properties, deltaT, the frozen gas) differ from
@@ -78,15 +83,43 @@ int main(int argc, char *argv[])
     argList::addOption("cloud", "name", "Cloud name (default: cloud)");
     argList::addBoolOption
     (
+        "checkInputs",
+        "Read the case's inputs as a fresh run from its first time would"
+        " (mesh, gas, cloud and every model, the injection's candidates),"
+        " then stop, writing nothing"
+    );
+    argList::addBoolOption
+    (
         "newParameters",
         "Continue a written time although the case's inputs (cloud"
         " properties, deltaT, gas) differ from those it was made with"
     );
 
     #include "setRootCase.H"
-    #include "setAsideIncompleteTimes.H"
+
+    const bool checkInputs = args.found("checkInputs");
+    if (!checkInputs)
+    {
+        #include "setAsideIncompleteTimes.H"
+    }
     #include "createTime.H"
-    #include "setExactStartTime.H"
+    if (checkInputs)
+    {
+        // As a fresh run: from the first time directory
+        const instantList times(runTime.times());
+        forAll(times, i)
+        {
+            if (times[i].name() != runTime.constant())
+            {
+                runTime.setTime(times[i], 0);
+                break;
+            }
+        }
+    }
+    else
+    {
+        #include "setExactStartTime.H"
+    }
     #include "createMesh.H"
 
     if (!(runTime.deltaTValue() > 0) || !(runTime.endTime().value() >= 0))
@@ -110,6 +143,13 @@ int main(int argc, char *argv[])
 
     Info<< "Constructing cloud " << cloudName << nl << endl;
     dustyCloud cloud(cloudName, mesh, args.found("newParameters"));
+
+    if (checkInputs)
+    {
+        cloud.injection().check();
+        Info<< "\nInputs checked (-checkInputs): nothing written\nEnd\n" << endl;
+        return 0;
+    }
 
     const clockTime runClock;
     label step = 0;

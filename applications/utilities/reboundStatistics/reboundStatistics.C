@@ -49,7 +49,8 @@ Description
       mode_u,mean_contacts,se_V,se_v,se_u,mean_w,mean_energy_ratio,
       mean_spin,n_unseparated,n_unconverged
       (ratios to |V_p^-|: V = |V_p^+|, v normal, u tangential in the plane
-      of impact; mode = centre of the fullest bin of width binWidth; se =
+      of impact; mode = vertex of the parabola through the fullest bin of
+      width binWidth and its neighbours (nan beyond +-1.2); se =
       standard error of the mean; energy ratio = kinetic energy after over
       before, rotation included; spin = |Omega_p^+| a/|V_p^-|).
     - contacts.csv: alpha1_deg,shape,contacts,fraction.
@@ -222,7 +223,11 @@ static std::string angleName(const scalar alphaDeg)
     return std::string(Foam::name(alphaDeg).c_str());
 }
 
-//- Centre of the fullest bin (velocity ratios on [-ratioRange, ratioRange])
+//- Most probable value of a velocity-ratio histogram on [-ratioRange,
+//  ratioRange]: the vertex of the parabola through the fullest bin and its
+//  two neighbours (resolution: a fraction of binWidth for a smooth law, the
+//  bin width at worst). The two end bins also hold the values beyond the
+//  range: a mode there is not resolved and is written as nan.
 static scalar modeOf
 (
     const std::vector<scalar>& weights,
@@ -230,12 +235,23 @@ static scalar modeOf
     const scalar ratioRange
 )
 {
+    const size_t n = weights.size();
     size_t best = 0;
-    for (size_t i = 1; i < weights.size(); ++i)
+    for (size_t i = 1; i < n; ++i)
     {
         if (weights[i] > weights[best]) best = i;
     }
-    return -ratioRange + (best + 0.5)*binWidth;
+    if (best == 0 || best + 1 >= n)
+    {
+        return std::numeric_limits<scalar>::quiet_NaN();
+    }
+    const scalar wm = weights[best - 1];
+    const scalar w0 = weights[best];
+    const scalar wp = weights[best + 1];
+    const scalar curvature = wm - 2*w0 + wp;
+    const scalar shift =
+        curvature < 0 ? max(min(0.5*(wm - wp)/curvature, 0.5), -0.5) : 0;
+    return -ratioRange + (best + 0.5 + shift)*binWidth;
 }
 
 

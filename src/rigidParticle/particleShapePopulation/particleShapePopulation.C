@@ -68,11 +68,18 @@ Foam::scalar readInRange
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::scalar Foam::particleShapePopulation::minAcceptance = 1e-3;
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::scalar Foam::particleShapePopulation::sampleRatio(Random& rnd) const
 {
-    for (;;)
+    // The constructor ensures an acceptance of at least minAcceptance, so
+    // this bound is never reached by a valid law (probability < 1e-43)
+    for (label attempt = 0; attempt < 100000; ++attempt)
     {
         const scalar r =
             ratioMean_ + ratioStandardDeviation_*rnd.GaussNormal<scalar>();
@@ -81,6 +88,19 @@ Foam::scalar Foam::particleShapePopulation::sampleRatio(Random& rnd) const
             return r;
         }
     }
+    FatalErrorInFunction
+        << "100000 draws of the truncated normal ratio law outside [ratioMin,"
+        << " ratioMax] = [" << ratioMin_ << ", " << ratioMax_ << "]"
+        << exit(FatalError);
+    return ratioMean_;
+}
+
+
+Foam::scalar Foam::particleShapePopulation::ratioAcceptance() const
+{
+    const scalar s = ratioStandardDeviation_*std::sqrt(2.0);
+    return
+        0.5*(std::erf((ratioMax_ - ratioMean_)/s) - std::erf((ratioMin_ - ratioMean_)/s));
 }
 
 
@@ -163,6 +183,23 @@ Foam::particleShapePopulation::particleShapePopulation(const dictionary& dict)
             << "Entry 'ratioMean' = " << ratioMean_ << " is out of range;"
             << " allowed: ratioMin <= ratioMean <= ratioMax ("
             << ratioMin_ << ", " << ratioMax_ << ")" << exit(FatalIOError);
+    }
+
+    if
+    (
+        ratioDistribution_ == ratioDistributionType::truncatedNormal
+     && ratioAcceptance() < minAcceptance
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'ratioStandardDeviation' = " << ratioStandardDeviation_
+            << " leaves only " << ratioAcceptance() << " of the normal law of"
+            << " mean " << ratioMean_ << " inside [ratioMin, ratioMax] = ["
+            << ratioMin_ << ", " << ratioMax_ << "]; allowed: an acceptance"
+            << " of at least " << minAcceptance << " (for this range about"
+            << " ratioStandardDeviation <= "
+            << 0.4*(ratioMax_ - ratioMin_)/minAcceptance << ")"
+            << exit(FatalIOError);
     }
 
     const dictionary& fracDict = dict.subDict("fractions");

@@ -135,11 +135,19 @@ private:
         //- One draw of the truncated normal
         scalar sampleRatio(Random& rnd) const;
 
+        //- Probability of a normal draw inside [ratioMin, ratioMax]
+        scalar ratioAcceptance() const;
+
         //- Normalise the fractions, FatalIOError when none is positive
         void normaliseFractions(const dictionary* dictPtr);
 
 
 public:
+
+    //- Smallest accepted probability of a normal ratio draw inside
+    //  [ratioMin, ratioMax] (a broader law is refused, not sampled forever)
+    static const scalar minAcceptance;
+
 
     // Constructors
 

@@ -226,8 +226,13 @@ void Foam::DustyCloud<ParcelType>::writeState() const
 
     s.set("scenario", scenario_.dict());
 
+    // ASCII whatever writeFormat: lists inside a dictionary are read back
+    // through token streams, which cannot read binary lists
     s.instance() = mesh_.time().timeName();
-    s.regIOobject::write();
+    s.regIOobject::writeObject
+    (
+        IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true
+    );
 
     IOstream::defaultPrecision(precision);
 }
@@ -445,7 +450,9 @@ void Foam::DustyCloud<ParcelType>::recordLostInjection(const point& position)
     {
         WarningInFunction
             << "new parcel at " << position
-            << " is not inside the mesh: counted as lost" << endl;
+            << " is not inside the mesh: counted as lost (with patchInflow:"
+            << " it passed the mesh within one step of deltaT "
+            << mesh_.time().deltaTValue() << " s)" << endl;
     }
 }
 
@@ -537,6 +544,49 @@ void Foam::DustyCloud<ParcelType>::writeHistory() const
 
 
 template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::writeCounters() const
+{
+    const dictionary c(counters(true));
+    const label inFlight = nParcelsTotal();
+    const label impacts = wallStatistics_.nImpactsTotal();
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const Time& runTime = mesh_.time();
+    const fileName dir(runTime.globalPath()/"postProcessing"/cloudName_);
+    mkDir(dir);
+    OFstream os(dir/runTime.timeName() + ".json");
+    os.precision(std::numeric_limits<scalar>::max_digits10);
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const labelList escaped(c.get<labelList>("escaped"));
+
+    os  << "{" << nl
+        << "  \"time\": " << runTime.value() << "," << nl
+        << "  \"injected\": " << c.get<label>("injected") << "," << nl
+        << "  \"in_flight\": " << inFlight << "," << nl
+        << "  \"escaped\": " << sum(escaped) << "," << nl
+        << "  \"deposited\": " << c.get<label>("deposited") << "," << nl
+        << "  \"lost\": " << c.get<label>("lost") << "," << nl
+        << "  \"impacts\": " << impacts << "," << nl
+        << "  \"injected_mass_kg\": " << c.get<scalar>("injectedMass") << ","
+        << nl
+        << "  \"injected_energy_J\": " << c.get<scalar>("injectedEnergy")
+        << "," << nl
+        << "  \"escaped_per_patch\": {";
+    forAll(escaped, patchi)
+    {
+        os  << (patchi ? ", " : "") << "\"" << pbm[patchi].name().c_str()
+            << "\": " << escaped[patchi];
+    }
+    os  << "}," << nl
+        << "  \"ranks\": " << Pstream::nProcs() << nl
+        << "}" << nl;
+}
+
+
+template<class ParcelType>
 Foam::label Foam::DustyCloud<ParcelType>::nParcelsTotal() const
 {
     return returnReduce(this->size(), sumOp<label>());
@@ -582,6 +632,7 @@ void Foam::DustyCloud<ParcelType>::writeFields() const
     collision_->write();
     injection_->write();
     writeState();
+    writeCounters();
     wallStatistics_.write(mesh_.time());
     phaseFields_.write(*this);
 }

@@ -175,6 +175,10 @@ private:
 
         void writeState() const;
 
+        //- The counters over all ranks, as JSON for the post-processing:
+        //  postProcessing/<cloud>/<time>.json (master)
+        void writeCounters() const;
+
         //- Append the tracked parcels' state to parcelHistory.csv
         void writeHistory() const;
 

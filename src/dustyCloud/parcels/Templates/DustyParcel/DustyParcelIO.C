@@ -14,7 +14,6 @@ License
 #include "DustyParcel.H"
 #include "IOstreams.H"
 #include "IOField.H"
-#include "quaternionIOField.H"
 #include "Cloud.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -85,11 +84,12 @@ void Foam::DustyParcel<ParcelType>::readFields
     c.checkFieldIOobject(c, U);
     IOField<vector> omega(c.fieldIOobject("omega", IOobject::MUST_READ), valid);
     c.checkFieldIOobject(c, omega);
-    quaternionIOField orientation
-    (
-        c.fieldIOobject("orientation", IOobject::MUST_READ), valid
-    );
-    c.checkFieldIOobject(c, orientation);
+    // The orientation as its scalar and vector parts: field types that
+    // decomposePar and reconstructPar carry (a quaternion field they drop)
+    IOField<scalar> qw(c.fieldIOobject("orientationW", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, qw);
+    IOField<vector> qv(c.fieldIOobject("orientationV", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, qv);
     IOField<vector> halfAxes(c.fieldIOobject("halfAxes", IOobject::MUST_READ), valid);
     c.checkFieldIOobject(c, halfAxes);
     IOField<scalar> rho(c.fieldIOobject("rho", IOobject::MUST_READ), valid);
@@ -110,7 +110,7 @@ void Foam::DustyParcel<ParcelType>::readFields
     {
         p.U_ = U[i];
         p.omega_ = omega[i];
-        p.orientation_ = orientation[i];
+        p.orientation_ = quaternion(qw[i], qv[i]);
         p.halfAxes_ = halfAxes[i];
         p.rho_ = rho[i];
         p.rEq_ = rEq[i];
@@ -135,7 +135,8 @@ void Foam::DustyParcel<ParcelType>::writeFields
 
     IOField<vector> U(c.fieldIOobject("U", IOobject::NO_READ), np);
     IOField<vector> omega(c.fieldIOobject("omega", IOobject::NO_READ), np);
-    quaternionIOField orientation(c.fieldIOobject("orientation", IOobject::NO_READ), np);
+    IOField<scalar> qw(c.fieldIOobject("orientationW", IOobject::NO_READ), np);
+    IOField<vector> qv(c.fieldIOobject("orientationV", IOobject::NO_READ), np);
     IOField<vector> halfAxes(c.fieldIOobject("halfAxes", IOobject::NO_READ), np);
     IOField<scalar> d(c.fieldIOobject("d", IOobject::NO_READ), np);
     IOField<scalar> rho(c.fieldIOobject("rho", IOobject::NO_READ), np);
@@ -150,7 +151,8 @@ void Foam::DustyParcel<ParcelType>::writeFields
     {
         U[i] = p.U_;
         omega[i] = p.omega_;
-        orientation[i] = p.orientation_;
+        qw[i] = p.orientation_.w();
+        qv[i] = p.orientation_.v();
         halfAxes[i] = p.halfAxes_;
         d[i] = 2*p.halfAxes_.x();
         rho[i] = p.rho_;
@@ -165,7 +167,8 @@ void Foam::DustyParcel<ParcelType>::writeFields
     const bool valid = np > 0;
     U.write(valid);
     omega.write(valid);
-    orientation.write(valid);
+    qw.write(valid);
+    qv.write(valid);
     halfAxes.write(valid);
     d.write(valid);
     rho.write(valid);

@@ -196,6 +196,7 @@ void Foam::CloudBlockInjection<CloudType>::generate()
 
     positions_.setSize(nParcels_);
     scalar sumVp = 0;
+    scalar maxSize = 0;
     label type;
     vector halfAxes;
     quaternion q;
@@ -204,9 +205,58 @@ void Foam::CloudBlockInjection<CloudType>::generate()
     {
         drawCandidate(i, positions_[i], type, halfAxes, q);
         sumVp += particleShape(type, halfAxes, shapes_.cut()).volume();
+        maxSize = max(maxSize, 2*cmptMax(halfAxes));
     }
 
     nParticle_ = volumeFraction_*Vblock/sumVp;
+
+    checkSizes(maxSize);
+}
+
+
+template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::checkSizes
+(
+    const scalar maxSize
+) const
+{
+    const dictionary& coeffs = this->coeffDict();
+    const fvMesh& mesh = this->owner().mesh();
+
+    // The smallest extent of the mesh in the solved directions
+    scalar extent = GREAT;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (mesh.solutionD()[d] == 1)
+        {
+            extent = min(extent, globalBounds_.span()[d]);
+        }
+    }
+    const scalar limit =
+        coeffs.getOrDefault<scalar>("maxParticleSize", 0.01*extent);
+
+    if (maxSize > limit)
+    {
+        FatalIOErrorInFunction(coeffs.subDict("sizeDistribution"))
+            << "sizeDistribution gives particles up to " << maxSize
+            << " m, more than maxParticleSize " << limit << " m (default:"
+            << " 1 % of the smallest extent of the mesh, " << extent
+            << " m): a particle of the size of the body or the domain is"
+            << " outside the model. Check the size law (sigma, mostProbable,"
+            << " d; SI units: metres), or set maxParticleSize in "
+            << coeffs.dictName() << " if you mean it" << exit(FatalIOError);
+    }
+
+    if (nParticle_ < 1)
+    {
+        WarningInFunction
+            << "nParcels " << nParcels_ << " gives " << nParticle_
+            << " real particles per parcel (< 1): the cloud of"
+            << " volumeFraction " << volumeFraction_ << " holds fewer real"
+            << " particles than parcels; a parcel stands for a fraction of a"
+            << " particle. Use fewer parcels (at most about "
+            << label(nParcels_*nParticle_) << ")" << endl;
+    }
 }
 
 

@@ -46,6 +46,9 @@ Usage
         omega           (0 0 0);        // [rad/s]
         seed            1;
         sizeDistribution { type fixed; d 10e-6; }
+        maxParticleSize 1e-3;           // optional [m]; default 1 % of the
+                                        // mesh's smallest extent: larger
+                                        // particles are refused
         shapes                          // particleShapePopulation
         {
             fractions { sphere 1; }
@@ -137,6 +140,10 @@ protected:
         //- Draw the candidates' positions and the weight nParticle
         void generate();
 
+        //- Refuse particles larger than maxParticleSize, warn of fewer
+        //  than one real particle per parcel
+        void checkSizes(const scalar maxSize) const;
+
         //- Add candidate i at position x in cell celli
         void addCandidate(const label i, const point& x, const label celli);
 
@@ -176,6 +183,9 @@ public:
     virtual void inject();
 
     virtual bool finished() const { return injected_; }
+
+    //- Draw the candidates and check their sizes
+    virtual void check() { generate(); }
 
     //- Seconds spent locating parcels in the mesh
     scalar locateTime() const { return locateTime_; }

@@ -115,6 +115,12 @@ public:
         //- True when no more parcels will come (on this rank)
         virtual bool finished() const = 0;
 
+        //- Check what the injection will make (e.g. draw the candidates
+        //  and check their sizes) without injecting (dustyParcelFoam
+        //  -checkInputs)
+        virtual void check()
+        {}
+
         //- Put the model's restart state into the cloud's state dictionary
         //  (called before the cloud writes it)
         virtual void write() const

@@ -62,8 +62,45 @@ Foam::PatchInflowInjection<CloudType>::PatchInflowInjection
             << " would never bring the cloud in" << exit(FatalIOError);
     }
 
+    checkStep();
+
     // At a restart the injection state says which candidates are in
     this->injected_ = false;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::checkStep() const
+{
+    const fvMesh& mesh = this->owner().mesh();
+    const Time& runTime = mesh.time();
+
+    const boundBox bb(mesh.points(), true);
+    const vector e(normalised(streamVelocity_));
+    scalar sMin = GREAT, sMax = -GREAT;
+    const tmp<pointField> corners(bb.points());
+    for (const point& c : corners())
+    {
+        sMin = min(sMin, c & e);
+        sMax = max(sMax, c & e);
+    }
+
+    // A step longer than a fraction of the mesh carries candidates over
+    // the mesh (or its holes) between two looks: they would be lost
+    const scalar step = mag(streamVelocity_)*runTime.deltaTValue();
+    const scalar maxStep = 0.25*(sMax - sMin);
+    if (step > maxStep)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "deltaT " << runTime.deltaTValue() << " s carries the cloud "
+            << step << " m per step at " << mag(streamVelocity_)
+            << " m/s, more than a quarter of the mesh's extent along the"
+            << " stream (" << sMax - sMin << " m): parcels would jump over"
+            << " the mesh at injection and be lost. Use deltaT <= "
+            << maxStep/mag(streamVelocity_) << " s" << exit(FatalIOError);
+    }
 }
 
 

@@ -82,6 +82,9 @@ class PatchInflowInjection
 
         void readDone();
 
+        //- Refuse a time step that carries the cloud over the mesh
+        void checkStep() const;
+
 
 public:
 

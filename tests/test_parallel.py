@@ -1,0 +1,287 @@
+"""The cloud on any number of ranks: 1, 2, 3, 4 and 6, several decompositions.
+
+On 3 or more ranks a rank has a different number of processor patches than
+another; every exchange of the cloud must still match (the escaped-parcel
+counters were once sized by the local patch count and crashed every run on
+3+ ranks). Runs are oversubscribed on the 2-core machine (``mpirun
+--oversubscribe``).
+
+What the design promises, and what is checked:
+
+- Injection and collision-free motion do not depend on the decomposition:
+  every candidate parcel draws from its own stream, and a parcel's track is
+  the same whichever rank moves it, up to the round-off of OpenFOAM's
+  re-location of a parcel crossing a processor patch (its barycentric
+  coordinates are recomputed in the neighbour's tetrahedron). So the
+  counters (injected, escaped, deposited, lost, impacts) and the impacts per
+  theta bin equal the serial run's exactly, the wall sums to 1e-9, and the
+  parcels' properties after reconstructPar: integers (shape, contacts,
+  impacts) exactly, velocities, spins and orientations to 1e-6 of their
+  largest value (measured: 1e-12 relative for U, 1e-9 for the orientation
+  after 400 steps).
+- With ``dsmc`` the partners are drawn per cell and step from streams of
+  their own, but the order of the parcels in a cell follows their arrival,
+  which depends on the decomposition: results agree within the statistical
+  error.
+- A run written on N ranks, reconstructed, continues on M ranks (or
+  serially) as the uninterrupted serial run: the cloud state holds the
+  totals over the ranks beside each rank's share.
+- A parallel run killed and continued on the same ranks restores every
+  rank's own counters and wall sums (they were once all taken from
+  processor0).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dustyfoam import particles as P
+from dustyfoam.foamrun import run
+
+CASE = "cylinderM3/particles"
+END = "0.0004"
+PROPS = ("U", "omega", "orientationW", "orientationV", "halfAxes", "nParticle", "rEq",
+         "shape", "nContacts", "nImpacts")
+
+
+def set_entries(case: Path, file: str, **entries: str) -> None:
+    pairs = [w for kv in entries.items() for w in kv]
+    run(["python", "-m", "dustyfoam", "set", ".", file, *pairs], cwd=case)
+
+
+def decompose_dict(case: Path, n: int, method: str, split: tuple[int, int, int]) -> None:
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f"numberOfSubdomains {n};\nmethod {method};\n"
+        f"coeffs {{ n ({split[0]} {split[1]} {split[2]}); order xyz; }}\n"
+    )
+
+
+def mpirun_env(case: Path) -> dict[str, str]:
+    env = dict(os.environ, PWD=str(case))
+    env["FOAM_MPIRUN_FLAGS"] = "--oversubscribe"
+    return env
+
+
+def run_parallel(case: Path, n: int, log: str, extra: tuple[str, ...] = ()) -> None:
+    """dustyParcelFoam on n oversubscribed ranks (the case is decomposed)."""
+    args = ["mpirun", "--oversubscribe", "-np", str(n), "dustyParcelFoam", "-parallel", *extra]
+    with open(case / f"log.{log}", "w") as f:
+        proc = subprocess.run(args, cwd=case, env=mpirun_env(case), stdout=f, stderr=subprocess.STDOUT,
+                              timeout=900, check=False)
+    text = (case / f"log.{log}").read_text()
+    assert proc.returncode == 0 and "End" in text, text[-3000:]
+
+
+@pytest.fixture
+def prepared(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> Path:
+    """The cylinder particle case with its gas imported, spheres, 1200 parcels."""
+    case = case_copy(CASE)
+    set_entries(case, "constant/cloudParameters", gasCase=f'"{coarse_gas_case}"', nParcels="1200",
+                shapeFractions="{ sphere 1; prism 1; }")
+    set_entries(case, "system/controlDict", endTime=END, writeInterval="1e-4")
+    run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
+    return case
+
+
+def serial(case: Path) -> Path:
+    run(["dustyParcelFoam"], cwd=case, log="dustyParcelFoam")
+    return case
+
+
+def parallel(case: Path, n: int, method: str, split: tuple[int, int, int]) -> Path:
+    decompose_dict(case, n, method, split)
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    run_parallel(case, n, "dustyParcelFoam")
+    run(["reconstructPar", "-newTimes"], cwd=case, log="reconstructPar")
+    return case
+
+
+def parcel_table(case: Path, time_name: str = END) -> np.ndarray:
+    """Every parcel's properties as rows, sorted (the parcel order depends on the ranks)."""
+    cols = []
+    d = case / time_name / "lagrangian" / "cloud"
+    for name in PROPS:
+        a = _read_lagrangian(d / name)
+        cols.append(a.reshape(len(a), -1))
+    table = np.hstack(cols)
+    # sorted by the parcel's velocity: the parcel order depends on the ranks
+    return table[np.argsort(table[:, 0], kind="stable")]
+
+
+def _read_lagrangian(path: Path) -> np.ndarray:
+    from foamlib import FoamFile
+
+    data = FoamFile(path)[None]
+    return np.asarray(data, dtype=float)
+
+
+def assert_same_as_serial(a: Path, b: Path, exact_parcels: bool = True) -> None:
+    ca, cb = P.read_counters(a, END), P.read_counters(b, END)
+    assert ca == cb, (ca, cb)
+    assert ca["lost"] == 0 and ca["impacts"] > 100
+    sa = P.read_wall_statistics(a, time=END)
+    sb = P.read_wall_statistics(b, time=END)
+    np.testing.assert_array_equal(sa.parcels, sb.parcels)
+    for field in ("particles", "mean_dE_over_E", "mean_contacts", "energy_lost_J", "mean_impact_speed_m_s"):
+        np.testing.assert_allclose(getattr(sa, field), getattr(sb, field), rtol=1e-9, atol=0, err_msg=field)
+    if exact_parcels:
+        ta, tb = parcel_table(a), parcel_table(b)
+        assert ta.shape == tb.shape and ta.shape[0] > 100
+        scale = np.maximum(np.abs(ta).max(axis=0), 1e-300)
+        assert np.all(np.abs(ta - tb) <= 1e-6 * scale), np.max(np.abs(ta - tb) / scale, axis=0)
+        integers = ta.shape[1] - 3  # shape, nContacts, nImpacts: the last columns
+        np.testing.assert_array_equal(ta[:, integers:], tb[:, integers:])
+
+
+@pytest.fixture(scope="module")
+def serial_reference(tmp_path_factory: pytest.TempPathFactory, coarse_gas_case: Path) -> Path:
+    from dustyfoam.foamrun import PROJECT_DIR, copy_case
+
+    case = copy_case(PROJECT_DIR / "tutorials" / CASE, tmp_path_factory.mktemp("serial") / "particles")
+    set_entries(case, "constant/cloudParameters", gasCase=f'"{coarse_gas_case}"', nParcels="1200",
+                shapeFractions="{ sphere 1; prism 1; }")
+    set_entries(case, "system/controlDict", endTime=END, writeInterval="1e-4")
+    run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
+    return serial(case)
+
+
+DECOMPOSITIONS = [
+    (2, "simple", (2, 1, 1)),
+    (3, "hierarchical", (1, 3, 1)),
+    (3, "hierarchical", (3, 1, 1)),
+    (4, "hierarchical", (2, 2, 1)),  # cuts through the stagnation region and the rebounded layer
+    (6, "simple", (3, 2, 1)),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n,method,split", DECOMPOSITIONS, ids=[f"{n}-{m}-{s[0]}{s[1]}{s[2]}" for n, m, s in DECOMPOSITIONS])
+def test_ranks_equal_serial(prepared: Path, serial_reference: Path, n: int, method: str,
+                            split: tuple[int, int, int]) -> None:
+    """Spheres and prisms, patchInflow, no collisions: the serial result on any ranks."""
+    parallel(prepared, n, method, split)
+    assert_same_as_serial(serial_reference, prepared)
+
+
+@pytest.mark.slow
+def test_restart_across_rank_counts(prepared: Path, serial_reference: Path, tmp_path: Path) -> None:
+    """2 ranks to 2e-4, reconstructed, continued on 3 ranks; and 3 -> serial."""
+    set_entries(prepared, "system/controlDict", endTime="0.0002")
+    other = tmp_path / "other"
+    shutil.copytree(prepared, other)
+
+    parallel(prepared, 2, "simple", (2, 1, 1))
+    for p in prepared.glob("processor*"):
+        shutil.rmtree(p)
+    set_entries(prepared, "system/controlDict", endTime=END)
+    decompose_dict(prepared, 3, "hierarchical", (1, 3, 1))
+    run(["decomposePar", "-force", "-time", "0,0.0002"], cwd=prepared, log="decomposePar.restart")
+    run_parallel(prepared, 3, "dustyParcelFoam.restart")
+    run(["reconstructPar", "-newTimes"], cwd=prepared, log="reconstructPar.restart")
+    assert_same_as_serial(serial_reference, prepared)
+
+    parallel(other, 3, "hierarchical", (3, 1, 1))
+    set_entries(other, "system/controlDict", endTime=END)
+    run(["dustyParcelFoam"], cwd=other, log="dustyParcelFoam.restart")
+    assert_same_as_serial(serial_reference, other)
+
+
+@pytest.mark.slow
+def test_parallel_kill_and_continue(prepared: Path, serial_reference: Path) -> None:
+    """2 ranks killed after their first written time, continued on the same ranks."""
+    decompose_dict(prepared, 2, "hierarchical", (1, 2, 1))
+    run(["decomposePar", "-force"], cwd=prepared, log="decomposePar")
+    args = ["mpirun", "--oversubscribe", "-np", "2", "dustyParcelFoam", "-parallel"]
+    log = open(prepared / "log.dustyParcelFoam.killed", "w")
+    proc = subprocess.Popen(args, cwd=prepared, env=mpirun_env(prepared), stdout=log, stderr=log,
+                            start_new_session=True)
+    marker = prepared / "processor1" / "0.0002" / "uniform" / "writeComplete"
+    deadline = time.time() + 600
+    while not marker.exists() and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert marker.exists()
+    run_parallel(prepared, 2, "dustyParcelFoam")
+    run(["reconstructPar", "-newTimes"], cwd=prepared, log="reconstructPar")
+    assert_same_as_serial(serial_reference, prepared)
+    c = P.read_counters(prepared, END)
+    assert c["injected"] == c["in_flight"] + c["escaped"] + c["deposited"] + c["lost"]
+
+
+@pytest.mark.slow
+def test_dsmc_prisms_on_three_and_four_ranks(prepared: Path, tmp_path: Path) -> None:
+    """Collisions pair parcels per rank's cells: statistical agreement, nothing lost."""
+    set_entries(prepared, "constant/cloudParameters", collisionModel="dsmc", volumeFraction="1e-3",
+                shapeFractions="{ prism 1; }")
+    set_entries(prepared, "system/controlDict", deltaT="2e-7")
+    ref = tmp_path / "ref"
+    shutil.copytree(prepared, ref)
+    serial(ref)
+    parallel(prepared, 3, "hierarchical", (1, 3, 1))
+    a, b = P.read_counters(ref, END), P.read_counters(prepared, END)
+    assert a["injected"] == b["injected"] and a["lost"] == b["lost"] == 0
+    assert abs(a["impacts"] - b["impacts"]) <= 4 * np.sqrt(a["impacts"]) + 0.02 * a["impacts"]
+    sa = P.read_wall_statistics(ref, time=END)
+    sb = P.read_wall_statistics(prepared, time=END)
+    ok = (sa.parcels > 50) & (sb.parcels > 50)
+    diff = np.abs(sa.mean_dE_over_E - sb.mean_dE_over_E)[ok]
+    err = np.hypot(sa.stderr_dE_over_E, sb.stderr_dE_over_E)[ok]
+    assert ok.any() and np.all(diff <= 4 * err + 1e-9)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n,split", [(3, (3, 1, 1)), (4, (2, 2, 1))])
+def test_cooling_box_on_more_ranks(case_copy: Callable[[str], Path], n: int, split: tuple[int, int, int]) -> None:
+    """maxwellianBox + dsmc in the periodic box: the serial cooling within its error.
+
+    With (2 2 1) every parcel crosses processor and cyclic boundaries many
+    times around the box's edges shared by 4 ranks: none may be lost.
+    """
+    from dustyfoam import cooling as C
+
+    ref = case_copy("validation/homogeneousCooling")
+    run(["./Allrun"], cwd=ref)
+    case = ref.parent / f"ranks{n}"
+    shutil.copytree(ref, case, ignore=shutil.ignore_patterns("processor*", "log.*", "postProcessing", "0.*", "[1-9]*"))
+    decompose_dict(case, n, "simple", split)
+    for f in case.glob("log.*"):
+        f.unlink()
+    run(["blockMesh"], cwd=case, log="blockMesh")
+    run(["python", "-m", "dustyfoam.cooling", "parameters", "."], cwd=case, log="parameters")
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    run_parallel(case, n, "dustyParcelFoam")
+    a, b = C.read_temperatures(ref), C.read_temperatures(case)
+    np.testing.assert_allclose(a["t"], b["t"])
+    # statistical error of T at one instant ~ sqrt(2/(3N)); 16000 parcels
+    np.testing.assert_allclose(b["T_tr"], a["T_tr"], rtol=0.04)
+    np.testing.assert_allclose(b["T_rot"], a["T_rot"], rtol=0.04)
+    log = (case / "log.dustyParcelFoam").read_text()
+    assert "lost" not in log.split("End")[-1] or ", lost 0" in log
+
+
+def test_state_is_per_rank(prepared: Path) -> None:
+    """The state file of a parallel run holds the totals and each rank's own share."""
+    from foamlib import FoamFile
+
+    set_entries(prepared, "system/controlDict", endTime="0.0001")
+    parallel(prepared, 3, "hierarchical", (1, 3, 1))
+    shares = []
+    for r in range(3):
+        s = FoamFile(prepared / f"processor{r}" / "0.0001" / "uniform" / "lagrangian" / "cloud" / "cloudState")
+        assert s["rank"] == r and s["nProcs"] == 3
+        shares.append(s["thisRank"]["counters"]["injected"])
+        total = s["counters"]["injected"]
+    assert sum(shares) == total == P.read_counters(prepared, "0.0001")["injected"] > 0
+    assert json.loads((prepared / "postProcessing" / "cloud" / "0.0001.json").read_text())["ranks"] == 3
