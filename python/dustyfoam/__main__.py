@@ -32,18 +32,41 @@ class Command:
     configure: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace], int]
     epilog: Callable[[], str] | None = None
+    forward: Callable[[list[str]], int] | None = None
+    """Where set: the checked arguments go, as words, to a module's own main."""
 
 
 # --------------------------------------------------------------------------- #
-# mesh, gas, particles: wrappers of the modules' own entry points
+# mesh, gas, particles: the modules' own entry points, arguments passed on
 # --------------------------------------------------------------------------- #
+#
+# These parsers give the help and check the positional arguments; the
+# arguments themselves go to the module's main as they are (mesh and gas
+# still spell their options with one dash), so an option the module gains
+# works here before its help does.
+
+
+def single_dash(argv: list[str], renames: dict[str, str] | None = None) -> list[str]:
+    """``--case X`` -> ``-case X`` (and ``--output`` -> ``-o``) for the older parsers."""
+    renames = renames or {}
+    out = []
+    for word in argv:
+        name, eq, value = word.partition("=")
+        if name in renames:
+            word = renames[name] + eq + value
+        elif name.startswith("--") and len(name) > 2:
+            word = word[1:]
+        out.append(word)
+    return out
 
 
 def _mesh_options(parser: argparse.ArgumentParser) -> None:
+    from dustyfoam.mesh import LEVELS
+
     parser.add_argument("--case", type=Path, default=Path("."),
                         help="case folder; reads CASE/constant/caseParameters (default: .)")
     parser.add_argument("--level", default="coarse",
-                        help="mesh level: xcoarse, coarse (default), medium, paper")
+                        help=f"mesh level: {', '.join(LEVELS)} (default: coarse)")
     parser.add_argument("--first-cell", type=float, default=None, metavar="F",
                         help="override the level's first wall cell, in units of D/sqrt(Re_D)")
     parser.add_argument("--growth", type=float, default=None, metavar="G",
@@ -52,36 +75,35 @@ def _mesh_options(parser: argparse.ArgumentParser) -> None:
                         help="the MSH 2.2 file to write (default: CASE/cylinder.msh)")
 
 
-def _mesh_run(args: argparse.Namespace) -> int:
+def _mesh_forward(argv: list[str]) -> int:
     from dustyfoam import mesh
 
-    argv = ["-case", str(args.case), "-level", args.level]
-    if args.first_cell is not None:
-        argv += ["-first-cell", repr(args.first_cell)]
-    if args.growth is not None:
-        argv += ["-growth", repr(args.growth)]
-    if args.output is not None:
-        argv += ["-o", str(args.output)]
-    mesh.main(argv)
+    mesh.main(single_dash(argv, {"--output": "-o"}))
     return 0
 
 
 def _gas_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("step", choices=("check", "init", "summary"),
+    parser.add_argument("step", metavar="STEP",
                         help="check: caseParameters and the mesh patches; init: 0/ from Billig's"
-                             " bow shock (needs 0/C); summary: postProcessing/gasSummary.json")
+                             " bow shock (needs 0/C); map: 0/ from a converged coarser case"
+                             " (--source); summary: postProcessing/gasSummary.json; grid-study:"
+                             " three levels and their Richardson extrapolation")
     parser.add_argument("--case", type=Path, default=Path("."), help="the gas case (default: .)")
     parser.add_argument("--time", default=None,
                         help="summary: the time to evaluate (default: the latest)")
+    parser.add_argument("--source", default=None, help="map: the converged coarser case")
+    parser.add_argument("--levels", nargs=3, default=None, metavar="LEVEL",
+                        help="grid-study: three mesh levels (default: xcoarse coarse medium)")
+    parser.add_argument("--parallel", action="store_true",
+                        help="grid-study: run the missing levels on 2 ranks")
+    parser.add_argument("-o", "--output", default=None, metavar="FILE",
+                        help="grid-study: the JSON to write (default: gridStudy.json)")
 
 
-def _gas_run(args: argparse.Namespace) -> int:
+def _gas_forward(argv: list[str]) -> int:
     from dustyfoam import gas
 
-    argv = [args.step, "-case", str(args.case)]
-    if args.time is not None:
-        argv += ["-time", args.time]
-    gas.main(argv)
+    gas.main(single_dash(argv, {"--output": "-o"}))
     return 0
 
 
@@ -94,6 +116,12 @@ def _particles_options(parser: argparse.ArgumentParser) -> None:
     imp.add_argument("gas_case", type=Path, help="the converged gas case")
     imp.add_argument("case", type=Path, help="the particle case")
     imp.add_argument("--time", default="latest", help="the gas case's time (default: latest)")
+    imp.add_argument("--allow-unconverged", action="store_true",
+                     help="accept a gas case whose summary says converged: false")
+    imp.add_argument("--dry-run", action="store_true", help="check the gas case only, write nothing")
+    chk = sub.add_parser("check", help="refuse unknown entries of CASE/constant/cloudParameters",
+                         description="Check the particle case's scenario file before a run.")
+    chk.add_argument("case", type=Path, help="the particle case")
     summ = sub.add_parser("summary", help="write CASE/postProcessing/particleSummary.json",
                           description="Read the latest wall statistics and the cloud's counters"
                                       " and write postProcessing/particleSummary.json.")
@@ -101,12 +129,14 @@ def _particles_options(parser: argparse.ArgumentParser) -> None:
     summ.add_argument("--patch", default="cylinder", help="the wall patch (default: cylinder)")
 
 
-def _particles_run(args: argparse.Namespace) -> int:
+def _particles_forward(argv: list[str]) -> int:
     from dustyfoam import particles
 
-    if args.action == "import-gas":
-        return particles.main(["import-gas", str(args.gas_case), str(args.case), "--time", args.time])
-    return particles.main(["summary", str(args.case), "--patch", args.patch])
+    return int(particles.main(argv) or 0)
+
+
+def _forwarded(argv: argparse.Namespace) -> int:  # pragma: no cover (never called)
+    raise AssertionError("forwarded commands run through Command.forward")
 
 
 # --------------------------------------------------------------------------- #
@@ -223,9 +253,11 @@ def _verdict_run(args: argparse.Namespace) -> int:
 
 COMMANDS: dict[str, Command] = {
     "mesh": Command("write the gmsh mesh of the cylinder case (MSH 2.2 for gmshToFoam)",
-                    _mesh_options, _mesh_run),
-    "gas": Command("gas case steps: check, init (shock-fitted 0/), summary", _gas_options, _gas_run),
-    "particles": Command("particle case steps: import-gas, summary", _particles_options, _particles_run),
+                    _mesh_options, _forwarded, forward=_mesh_forward),
+    "gas": Command("gas case steps: check, init, map, summary, grid-study",
+                   _gas_options, _forwarded, forward=_gas_forward),
+    "particles": Command("particle case steps: import-gas, check, summary",
+                         _particles_options, _forwarded, forward=_particles_forward),
     "pictures": Command("Mach field with the parcels, Delta E/E(theta) of a particle case",
                         _module_options("pictures"), _module_run("pictures")),
     "studies": Command("the figure studies of the cylinder case (Figs. 9-12, Stokes sweep)",
@@ -302,9 +334,13 @@ def main(argv: list[str] | None = None) -> int:
         top.print_help()
         return 0 if argv else 2
     ns = top.parse_args(argv[:1])
+    cmd = COMMANDS[ns.command]
     parser = command_parser(ns.command)
-    args = parser.parse_args(gnu_spelling(argv[1:], parser))
-    return COMMANDS[ns.command].run(args)
+    words = gnu_spelling(argv[1:], parser)
+    if cmd.forward is not None:
+        parser.parse_known_args(words)  # --help, and the positional arguments checked
+        return cmd.forward(words)
+    return cmd.run(parser.parse_args(words))
 
 
 def mesh_script() -> int:
