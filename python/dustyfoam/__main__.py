@@ -30,10 +30,11 @@ class Command:
 
     summary: str
     configure: Callable[[argparse.ArgumentParser], None]
-    run: Callable[[argparse.Namespace], int]
-    epilog: Callable[[], str] | None = None
+    run: Callable[[argparse.Namespace], int] | None = None
+    """Runs the parsed arguments."""
     forward: Callable[[list[str]], int] | None = None
-    """Where set: the checked arguments go, as words, to a module's own main."""
+    """Or: the checked arguments go, as words, to a module's own main."""
+    epilog: Callable[[], str] | None = None
 
 
 # --------------------------------------------------------------------------- #
@@ -133,10 +134,6 @@ def _particles_forward(argv: list[str]) -> int:
     from dustyfoam import particles
 
     return int(particles.main(argv) or 0)
-
-
-def _forwarded(argv: argparse.Namespace) -> int:  # pragma: no cover (never called)
-    raise AssertionError("forwarded commands run through Command.forward")
 
 
 # --------------------------------------------------------------------------- #
@@ -253,15 +250,15 @@ def _verdict_run(args: argparse.Namespace) -> int:
 
 COMMANDS: dict[str, Command] = {
     "mesh": Command("write the gmsh mesh of the cylinder case (MSH 2.2 for gmshToFoam)",
-                    _mesh_options, _forwarded, forward=_mesh_forward),
+                    _mesh_options, forward=_mesh_forward),
     "gas": Command("gas case steps: check, init, map, summary, grid-study",
-                   _gas_options, _forwarded, forward=_gas_forward),
+                   _gas_options, forward=_gas_forward),
     "particles": Command("particle case steps: import-gas, check, summary",
-                         _particles_options, _forwarded, forward=_particles_forward),
+                         _particles_options, forward=_particles_forward),
     "pictures": Command("Mach field with the parcels, Delta E/E(theta) of a particle case",
                         _module_options("pictures"), _module_run("pictures")),
     "studies": Command("the figure studies of the cylinder case (Figs. 9-12, Stokes sweep)",
-                       _module_options("studies"), _module_run("studies"), _study_epilog),
+                       _module_options("studies"), _module_run("studies"), epilog=_study_epilog),
     "rebound": Command("plot or check the output of the reboundStatistics utility (Figs. 4-7)",
                        _module_options("rebound"), _module_run("rebound")),
     "set": Command("set dictionary entries, keeping comments, layout and digits",
@@ -340,6 +337,7 @@ def main(argv: list[str] | None = None) -> int:
     if cmd.forward is not None:
         parser.parse_known_args(words)  # --help, and the positional arguments checked
         return cmd.forward(words)
+    assert cmd.run is not None, ns.command
     return cmd.run(parser.parse_args(words))
 
 
