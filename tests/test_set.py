@@ -259,3 +259,10 @@ def test_foamdictionary_set_would_lose_what_set_keeps(tmp_path: Path) -> None:
     assert "1.000001" in ours.read_text()
     assert not math.isclose(float(FoamFile(case / name)["sizeDistribution"]["sigma"]), 1.000001,
                             rel_tol=1e-9, abs_tol=0)
+
+
+def test_unknown_entry_points_to_the_included_file(tmp_path: Path) -> None:
+    case = copy_case(TUTORIALS / "validation" / "homogeneousCooling", tmp_path / "hc")
+    proc = set_cli(case, "cloudProperties", "a_pn", "0.7", check=False)
+    assert proc.returncode == 1
+    assert "#includes $FOAM_CASE/constant/caseParameters" in proc.stderr, proc.stderr

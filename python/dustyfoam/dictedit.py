@@ -29,6 +29,7 @@ Usage::
 from __future__ import annotations
 
 import difflib
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -349,8 +350,17 @@ def set_entries(case: Path, name: str, pairs: list[tuple[str, str]]) -> list[tup
     text = path.read_text()
     changes = []
     for entry, value in pairs:
-        old = get_entry(text, entry)
+        try:
+            old = get_entry(text, entry)
+        except DictEditError as err:
+            raise DictEditError(str(err) + _include_hint(text)) from None
         text = set_entry(text, entry, value)
         changes.append((entry, old, get_entry(text, entry)))
     path.write_text(text)
     return changes
+
+
+def _include_hint(text: str) -> str:
+    """Where an unknown entry may live instead: the files this one #includes."""
+    files = re.findall(r'#include(?:IfPresent)?\s+"([^"]+)"', text)
+    return f"; this file #includes {', '.join(files)}: set such entries there" if files else ""
