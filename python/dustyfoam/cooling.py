@@ -46,6 +46,7 @@ import numpy as np
 from foamlib import FoamFile
 from numpy.typing import NDArray
 
+from dustyfoam.foamrun import add_verification_arguments, run_verification, verdict_line
 from dustyfoam.kinetic import CoolingCase, RoughSpheres, collision_frequency
 
 REFERENCE_PARCELS = 16000
@@ -261,29 +262,25 @@ def print_verdict(v: CoolingVerdict) -> None:
     print(f"  collisions per particle {v.collisions_measured:.4f}, expected"
           f" {v.collisions_expected:.4f}: error {v.collisions_error:.4f}")
     print("  plot postProcessing/verdict.png, numbers postProcessing/verdict.json")
-    word = "PASS" if v.passed else "FAIL"
-    sign = "<=" if v.passed else ">"
-    print(f"{word}: homogeneousCooling: max relative error {v.error:.4f} {sign} tolerance"
-          f" {v.tolerance:.4f} (tolerance x sqrt({REFERENCE_PARCELS}/{v.parcels}))")
+    print(verdict_line("homogeneousCooling", v.error, v.tolerance, ".4f",
+                       f"tolerance x sqrt({REFERENCE_PARCELS}/{v.parcels})"))
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The command line of ``python -m dustyfoam cooling``."""
-    parser.add_argument("action", choices=("parameters", "verdict"),
-                        help="parameters: write postProcessing/parameters.json (before the run);"
-                             " verdict: compare the run with the kinetic theory, PASS/FAIL")
-    parser.add_argument("case", type=Path, nargs="?", default=Path("."),
-                        help="the homogeneousCooling case (default: .)")
+    add_verification_arguments(parser, "homogeneousCooling", "the kinetic theory")
+
+
+def check(case: Path) -> bool:
+    """The verdict of a finished run, printed; True on PASS."""
+    v = verdict(case)
+    print_verdict(v)
+    return v.passed
 
 
 def run(args: argparse.Namespace) -> int:
     """Carry out ``cooling parameters|verdict``; 1 on FAIL."""
-    if args.action == "parameters":
-        print(write_parameters(args.case))
-        return 0
-    v = verdict(args.case)
-    print_verdict(v)
-    return 0 if v.passed else 1
+    return run_verification(args, write_parameters, check)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import difflib
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 PUNCTUATION = frozenset(';{}"')
@@ -70,7 +70,6 @@ class Scanner:
 
     text: str
     pos: int = 0
-    errors: list[str] = field(default_factory=list)
 
     def at_end(self) -> bool:
         return self.pos >= len(self.text)

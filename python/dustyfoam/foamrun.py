@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import argparse
 import os
 import shutil
 import subprocess
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -90,3 +92,35 @@ def _is_time_name(name: str) -> bool:
     except ValueError:
         return False
     return True
+
+
+# --------------------------------------------------------------------------- #
+# Verification cases (tutorials/validation): the parameters and verdict steps
+# --------------------------------------------------------------------------- #
+
+
+def verdict_line(case: str, error: float, tolerance: float, precision: str = ".3e", note: str = "") -> str:
+    """The last line of a verification case's Allrun: PASS or FAIL, the error and the tolerance."""
+    passed = error <= tolerance
+    line = (f"{'PASS' if passed else 'FAIL'}: {case}: max relative error {error:{precision}}"
+            f" {'<=' if passed else '>'} tolerance {tolerance:{precision}}")
+    return f"{line} ({note})" if note else line
+
+
+def add_verification_arguments(parser: argparse.ArgumentParser, case: str, reference: str) -> None:
+    """``{parameters,verdict} [CASE]``: the command line of a verification case's steps."""
+    parser.add_argument("action", choices=("parameters", "verdict"),
+                        help="parameters: write postProcessing/parameters.json (before the run);"
+                             f" verdict: compare the run with {reference}, PASS/FAIL")
+    parser.add_argument("case", type=Path, nargs="?", default=Path("."),
+                        help=f"the {case} case (default: .)")
+
+
+def run_verification(
+    args: argparse.Namespace, write_parameters: Callable[[Path], Path], check: Callable[[Path], bool]
+) -> int:
+    """Carry out ``parameters`` or ``verdict`` (``check`` prints, True on PASS); 1 on FAIL."""
+    if args.action == "parameters":
+        print(write_parameters(args.case))
+        return 0
+    return 0 if check(args.case) else 1

@@ -42,6 +42,7 @@ from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
 
 from dustyfoam import correlations as corr
+from dustyfoam.foamrun import add_verification_arguments, run_verification, verdict_line
 
 R_UNIVERSAL = 8314.46261815324  # J/(kmol K)
 
@@ -298,28 +299,24 @@ def print_verdict(v: RelaxationVerdict) -> None:
     print(f"  spin         max |omega - omega_ref| / |omega_0| = {v.spin_error:.3e}")
     print(f"  displacement |dx - dx_ref| / |dx_ref| in (x, y)   = {v.displacement_error:.3e}")
     print("  plot postProcessing/verdict.png, numbers postProcessing/verdict.json")
-    word = "PASS" if v.passed else "FAIL"
-    sign = "<=" if v.passed else ">"
-    print(f"{word}: particleRelaxation: max relative error {v.error:.3e} {sign} tolerance {v.tolerance:.3e}")
+    print(verdict_line("particleRelaxation", v.error, v.tolerance))
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The command line of ``python -m dustyfoam relaxation``."""
-    parser.add_argument("action", choices=("parameters", "verdict"),
-                        help="parameters: write postProcessing/parameters.json (before the run);"
-                             " verdict: compare the run with the reference, PASS/FAIL")
-    parser.add_argument("case", type=Path, nargs="?", default=Path("."),
-                        help="the particleRelaxation case (default: .)")
+    add_verification_arguments(parser, "particleRelaxation", "the reference ODE")
+
+
+def check(case: Path) -> bool:
+    """The verdict of a finished run, printed; True on PASS."""
+    v = verdict(case)
+    print_verdict(v)
+    return v.passed
 
 
 def run(args: argparse.Namespace) -> int:
     """Carry out ``relaxation parameters|verdict``; 1 on FAIL."""
-    if args.action == "parameters":
-        print(write_parameters(args.case))
-        return 0
-    v = verdict(args.case)
-    print_verdict(v)
-    return 0 if v.passed else 1
+    return run_verification(args, write_parameters, check)
 
 
 def main(argv: list[str] | None = None) -> int:
