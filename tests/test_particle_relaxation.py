@@ -92,7 +92,7 @@ def test_second_order_in_time_step(relax: Path, tmp_path: Path) -> None:
         case = tmp_path / f"dt{dt}"
         run(["cp", "-r", str(relax), str(case)], cwd=tmp_path)
         # one cell along x: the step is the time step, no face crossings
-        run(["foamDictionary", "system/blockMeshDict", "-entry", "blocks", "-set",
+        run(["python", "-m", "dustyfoam", "set", ".", "system/blockMeshDict", "blocks",
              "( hex (0 1 2 3 4 5 6 7) (1 1 1) simpleGrading (1 1 1) )"], cwd=case)
         # steps of 20-80 us: errors of ~1e-4-1e-3, above the verdict's default
         params, h = run_case(case, U="(150 0 0)", deltaT=f"{dt}", endTime="2e-3", maxCo="10",
