@@ -103,6 +103,10 @@ def test_get_prints_the_entry_text() -> None:
     assert dustyfoam("get", str(case), "cloudParameters", "sizeDistribution/sigma").stdout.strip() == "1.2"
     proc = dustyfoam("get", str(case), "cloudParameters", "nParcel")
     assert proc.returncode == 1 and "did you mean 'nParcels'" in proc.stderr
+    # the console script is the same command line
+    proc = subprocess.run(["dustyfoam", "get", str(case), "cloudParameters", "nParcels"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0 and proc.stdout.strip() == "4000"
 
 
 def test_verdict_tells_the_validation_cases_apart() -> None:
