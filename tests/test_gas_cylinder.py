@@ -21,7 +21,8 @@ from dustyfoam.gas import latest_time
 from dustyfoam.gascase import ensure_gas_case
 
 GAS = "cylinderM3/gas"
-KEYS = ("standoff_m", "p_stag_Pa", "q_stag_W_m2", "cd", "cells", "iterations", "wall_time_s")
+KEYS = ("standoff_m", "p_stag_Pa", "q_stag_W_m2", "cd", "T_peak_K", "cells", "iterations", "wall_time_s",
+        "Pr", "level", "start")
 
 
 def summary(case: Path) -> dict:
@@ -65,10 +66,30 @@ def test_summary_complete(coarse_gas_case: Path) -> None:
         assert key in s
     assert s["converged"], "stopped by the iteration cap, not by the steady-state monitor"
     assert s["iterations"] < 40000
+    assert s["level"] == "coarse" and s["start"] == "billig"
+    assert s["Pr"] == pytest.approx(0.71)  # constantPrSutherland, not Eucken's 0.690
     assert (coarse_gas_case / "case.foam").is_file()
     time = coarse_gas_case / latest_time(coarse_gas_case)
     for name in ("Ma", "wallHeatFlux", "Cp", "wallShearStress"):
         assert (time / name).is_file(), f"{name} not written for ParaView"
+
+
+@pytest.mark.slow
+def test_coarse_answer_kept(coarse_gas_case: Path) -> None:
+    """The coarse answer before the limiter, stop-criterion and Pr changes: 6.734 mm, 11 467 Pa, 1.2365."""
+    s = summary(coarse_gas_case)
+    assert s["standoff_m"] == pytest.approx(6.734e-3, rel=0.005)
+    assert s["p_stag_Pa"] == pytest.approx(11467, rel=0.003)
+    assert s["cd"] == pytest.approx(1.2365, rel=0.003)
+
+
+@pytest.mark.slow
+def test_solver_log_has_progress_lines(coarse_gas_case: Path) -> None:
+    log = (coarse_gas_case / "log.rhoCentralFoam").read_text()
+    lines = [line for line in log.splitlines() if line.startswith("solutionChange: iteration")]
+    assert len(lines) >= 5
+    assert any("iterations left" in line for line in lines)
+    assert "steady state reached" in log
 
 
 @pytest.mark.slow

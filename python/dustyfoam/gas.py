@@ -4,13 +4,31 @@ Usage (from a case folder, after ``. etc/bashrc``)::
 
     python -m dustyfoam.gas check   [-case DIR]   # caseParameters and mesh patches
     python -m dustyfoam.gas init    [-case DIR]   # 0/ from Billig's bow shock
+    python -m dustyfoam.gas map -source SRC [-case DIR]   # 0/ from a converged coarser case
     python -m dustyfoam.gas summary [-case DIR]   # postProcessing/gasSummary.json
+    python -m dustyfoam.gas grid-study [-levels xcoarse coarse medium] [-parallel] [-o gridStudy.json]
+
+``grid-study`` takes the converged levels from the cache (``dustyfoam.gascase``,
+running what is missing, sequenced), and writes, for standoff, p_stag, cd,
+q_stag and the stagnation-line temperature peak, each level's value, the
+observed order, the Richardson extrapolation and Roache's grid convergence
+index (safety factor 1.25) of the two finest levels, as JSON and as a
+Markdown table. The levels must be three of one constant refinement ratio
+(``xcoarse``, ``coarse``, ``medium``, ``fine``: ratio 2).
 
 ``init`` replaces the impulsive uniform start (which crashes rhoCentralFoam on
 this case) by the free stream upstream of Billig's predicted bow shock and the
 local oblique-shock state behind it, with the velocity ramped linearly to zero
 over one predicted standoff distance from the wall. It needs the cell centres
 in ``0/C`` (``postProcess -func writeCellCentres -time 0``).
+
+``map`` is the grid-sequencing start: U, p and T of the latest time of a
+converged case ``SRC`` on another mesh of the same domain, interpolated
+linearly (Delaunay triangulation of SRC's cell centres; nearest cell outside
+its hull, i.e. between the outermost centres and the boundary) to this case's
+cell centres. It refuses a source with another free stream or body (any
+primary entry of caseParameters), another domain or span (``mesh.json``), or
+one that did not converge, naming the difference.
 
 Summary conventions:
 
@@ -22,7 +40,14 @@ Summary conventions:
   when the wall heats the gas, as here: T_w = 300 K > T_0 = 267.9 K); OpenFOAM's
   ``wallHeatFlux`` field has the opposite sign (positive from wall to gas);
 - ``cd``: drag coefficient per unit span of the forebody in the domain (the
-  forward half, pressure relative to p_inf, plus friction), on D and q_inf.
+  forward half, pressure relative to p_inf, plus friction), on D and q_inf;
+- ``T_peak_K``: the highest temperature on the stagnation line (the wall
+  cells included);
+- ``Pr``: the Prandtl number the solver ran with (the transport of
+  ``thermophysicalProperties``: ``constantPrSutherland`` runs at caseParameters'
+  Pr, v1912's ``sutherland`` at Eucken's gamma/(1.32 + 1.77 (gamma - 1)));
+- ``level``: the mesh level (``mesh.json``), ``start``: ``billig`` or the
+  sequencing source's level.
 """
 
 from __future__ import annotations
@@ -38,8 +63,11 @@ from pathlib import Path
 
 import numpy as np
 from foamlib import FoamFile, FoamFieldFile
+from scipy.interpolate import LinearNDInterpolator, NearestNDInterpolator
+from scipy.spatial import Delaunay
 
 from dustyfoam.freestream import CaseParameterError, FreeStream, read_free_stream
+from dustyfoam.mesh import MeshError, read_mesh_record
 
 REQUIRED_PATCHES: dict[str, str] = {
     "inlet": "patch",
@@ -144,6 +172,54 @@ def write_initial_fields(case: Path, time: str = "0") -> int:
     return len(C)
 
 
+def check_source(case: Path, source: Path) -> None:
+    """Refuse a sequencing source of another free stream, body, domain, or an unconverged one."""
+    if not (source / "constant" / "caseParameters").is_file():
+        raise GasCaseError(f"sequencing source {source}: not a gas case (no constant/caseParameters)")
+    mine, theirs = free_stream(case), free_stream(source)
+    for name, value in asdict(mine).items():
+        other = asdict(theirs)[name]
+        if not math.isclose(value, other, rel_tol=1e-12):
+            raise GasCaseError(
+                f"sequencing source {source}: caseParameters entry '{name}' = {other:g}, "
+                f"this case has {value:g} (another free stream or body)"
+            )
+    my_mesh, their_mesh = read_mesh_record(case), read_mesh_record(source)
+    for name, value in my_mesh["domain"].items():
+        other = their_mesh["domain"].get(name)
+        if other is None or not math.isclose(value, other, rel_tol=1e-12):
+            raise GasCaseError(
+                f"sequencing source {source}: domain entry '{name}' = {other}, this case has {value} "
+                "(another geometry)"
+            )
+    summary = source / "postProcessing" / "gasSummary.json"
+    if not summary.is_file() or not json.loads(summary.read_text()).get("converged"):
+        raise GasCaseError(f"sequencing source {source}: not a converged run (no converged gasSummary.json)")
+
+
+def map_fields(case: Path, source: Path, time: str = "0") -> int:
+    """Overwrite the internal fields ``time``/U, p, T with the latest solution of ``source``."""
+    check_source(case, source)
+    cfile = case / time / "C"
+    if not cfile.is_file():
+        raise GasCaseError(f"no cell centres {cfile}: run 'postProcess -func writeCellCentres -time {time}'")
+    xy = np.asarray(FoamFieldFile(cfile).internal_field, dtype=float)[:, :2]
+    src_time = latest_time(source)
+    src_xy = np.asarray(FoamFieldFile(source / "0" / "C").internal_field, dtype=float)[:, :2]
+    triangulation = Delaunay(src_xy)
+    for name in ("U", "p", "T"):
+        values = np.asarray(FoamFieldFile(source / src_time / name).internal_field, dtype=float)
+        if values.ndim == 0:
+            values = np.full(len(src_xy), float(values))
+        mapped = np.asarray(LinearNDInterpolator(triangulation, values)(xy))
+        outside = np.isnan(mapped.reshape(len(xy), -1)).any(axis=1)
+        if outside.any():
+            mapped[outside] = NearestNDInterpolator(src_xy, values)(xy[outside])
+        _replace_internal_field(case / time / name, mapped)
+    (case / time / "sequencingSource").write_text(f"{source.resolve()} {src_time}\n")
+    return len(xy)
+
+
 def _replace_internal_field(field: Path, values: np.ndarray) -> None:
     """Write ``values`` as the nonuniform internalField of an (expanded) field file."""
     expanded = subprocess.run(
@@ -173,6 +249,7 @@ class GasSummary:
     p_stag_Pa: float
     q_stag_W_m2: float
     cd: float
+    T_peak_K: float
     cells: int
     iterations: int
     wall_time_s: float
@@ -184,6 +261,9 @@ class GasSummary:
     standoff_billig_m: float
     p_pitot_Pa: float
     T0_K: float
+    Pr: float
+    level: str
+    start: str
 
 
 def latest_time(case: Path) -> str:
@@ -223,13 +303,16 @@ def summarize(case: Path, time: str | None = None, log: Path | None = None) -> G
     q_stag = -float(np.mean(q_wall[stag]))  # into the wall
 
     standoff = stagnation_line_standoff(fs, C, p)
+    T = np.asarray(FoamFieldFile(case / time / "T").internal_field, dtype=float)
+    T_peak = float(T[stagnation_line(C)].max()) if T.ndim else float(T)
     cd = _cd_at(case, float(time))
-    iterations, wall_time, cpu_time, converged = _log_facts(log or case / "log.rhoCentralFoam", float(time))
+    iterations, wall_time, cpu_time, converged = _log_facts(log or solver_log(case), float(time))
     return GasSummary(
         standoff_m=standoff,
         p_stag_Pa=p_stag,
         q_stag_W_m2=q_stag,
         cd=cd,
+        T_peak_K=T_peak,
         cells=len(C),
         iterations=iterations,
         wall_time_s=wall_time,
@@ -241,7 +324,45 @@ def summarize(case: Path, time: str | None = None, log: Path | None = None) -> G
         standoff_billig_m=fs.billig_standoff,
         p_pitot_Pa=fs.pPitot,
         T0_K=fs.T0,
+        Pr=prandtl_number(case, fs),
+        level=_mesh_level(case),
+        start=_start_of(case),
     )
+
+
+def solver_log(case: Path) -> Path:
+    """``log.<application>`` of the case (controlDict's application)."""
+    application = str(FoamFile(case / "system" / "controlDict").get("application", "rhoCentralFoam"))
+    return case / f"log.{application}"
+
+
+def prandtl_number(case: Path, fs: FreeStream) -> float:
+    """The Prandtl number of the transport model in ``thermophysicalProperties``."""
+    props = case / "constant" / "thermophysicalProperties"
+    transport = str(FoamFile(props)["thermoType"]["transport"])
+    if transport == "constantPrSutherland":
+        return fs.Pr
+    if transport == "sutherland":  # v1912's modified Eucken conductivity
+        return fs.gamma / (1.32 + 1.77 * (fs.gamma - 1))
+    raise GasCaseError(f"{props}: thermoType/transport '{transport}': Prandtl number unknown to the summary")
+
+
+def _mesh_level(case: Path) -> str:
+    try:
+        return str(read_mesh_record(case)["level"])
+    except MeshError:
+        return "unknown"
+
+
+def _start_of(case: Path) -> str:
+    marker = case / "0" / "sequencingSource"
+    if not marker.is_file():
+        return "billig"
+    source = Path(marker.read_text().split()[0])
+    try:
+        return str(read_mesh_record(source)["level"])
+    except MeshError:
+        return str(source)
 
 
 def stagnation_line(C: np.ndarray) -> np.ndarray:
@@ -312,7 +433,7 @@ def _log_facts(log: Path, time: float) -> tuple[int, float, float, bool]:
             cpu = float(re.search(r"ExecutionTime = (\S+)", line).group(1))
     if clock is None:
         raise GasCaseError(f"{log}: no time steps")
-    return steps, clock, cpu, "condition satisfied" in text
+    return steps, clock, cpu, "steady state reached" in text
 
 
 def write_summary(case: Path, time: str | None = None) -> GasSummary:
@@ -324,12 +445,114 @@ def write_summary(case: Path, time: str | None = None) -> GasSummary:
 
 
 # ----------------------------------------------------------------------------
+# grid study
+# ----------------------------------------------------------------------------
+
+GRID_QUANTITIES: dict[str, tuple[str, float, str]] = {
+    "standoff_m": ("standoff [mm]", 1e3, ".4f"),
+    "p_stag_Pa": ("p_stag [Pa]", 1.0, ".1f"),
+    "cd": ("cd", 1.0, ".5f"),
+    "q_stag_W_m2": ("q_stag [W/m²]", 1.0, ".0f"),
+    "T_peak_K": ("T peak, stagnation line [K]", 1.0, ".2f"),
+}
+"""Quantities of the grid study: label, display scale, format."""
+
+RATIO_FAMILY = ("xcoarse", "coarse", "medium", "fine")
+"""Levels of one refinement ratio (2 in every direction)."""
+
+SAFETY_FACTOR = 1.25
+
+
+def richardson(f1: float, f2: float, f3: float, r: float = 2.0) -> dict:
+    """Observed order, extrapolated value and GCI of the finest of coarse f1, medium f2, fine f3.
+
+    Roache: p = ln((f1 - f2)/(f2 - f3))/ln r, f_ext = f3 + (f3 - f2)/(r^p - 1),
+    GCI_fine = Fs |(f3 - f2)/f3|/(r^p - 1). Where the changes differ in sign
+    (oscillatory) or one is zero there is no order and no extrapolation.
+    """
+    d21, d32 = f2 - f1, f3 - f2
+    out: dict = {"values": [f1, f2, f3], "change_21": d21, "change_32": d32}
+    if d21 == 0 or d32 == 0 or d21 * d32 < 0:
+        out.update(order=None, extrapolated=None, gci_fine=None,
+                   behaviour="oscillatory" if d21 * d32 < 0 else "unchanged")
+        return out
+    ratio = d21 / d32
+    p = math.log(abs(ratio)) / math.log(r)
+    behaviour = "monotone convergence" if abs(d32) < abs(d21) else "monotone divergence"
+    if p <= 0:
+        out.update(order=p, extrapolated=None, gci_fine=None, behaviour=behaviour)
+        return out
+    f_ext = f3 + d32 / (r**p - 1)
+    gci = SAFETY_FACTOR * abs(d32 / f3) / (r**p - 1)
+    out.update(order=p, extrapolated=f_ext, gci_fine=gci, behaviour=behaviour)
+    return out
+
+
+def grid_study(summaries: list[dict], r: float = 2.0) -> dict:
+    """Grid-study record of three summaries (coarse to fine) of one refinement ratio."""
+    if len(summaries) != 3:
+        raise GasCaseError(f"a grid study needs three levels, got {len(summaries)}")
+    levels = [s["level"] for s in summaries]
+    idx = [RATIO_FAMILY.index(lv) if lv in RATIO_FAMILY else -1 for lv in levels]
+    if min(idx) < 0 or idx != list(range(idx[0], idx[0] + 3)):
+        raise GasCaseError(
+            f"levels {', '.join(levels)} are not three consecutive levels of ratio 2 ({', '.join(RATIO_FAMILY)})"
+        )
+    return {
+        "levels": levels,
+        "ratio": r,
+        "safety_factor": SAFETY_FACTOR,
+        "cells": [s["cells"] for s in summaries],
+        "iterations": [s["iterations"] for s in summaries],
+        "converged": [s["converged"] for s in summaries],
+        "Pr": [s.get("Pr") for s in summaries],
+        "quantities": {q: richardson(*(float(s[q]) for s in summaries), r=r) for q in GRID_QUANTITIES},
+        "references": {"p_pitot_Pa": summaries[-1]["p_pitot_Pa"], "standoff_billig_m": summaries[-1]["standoff_billig_m"]},
+    }
+
+
+def grid_table(study: dict) -> str:
+    """Markdown table of a grid study."""
+    lv = study["levels"]
+    head = ["quantity"] + [f"{name} ({cells} cells)" for name, cells in zip(lv, study["cells"])]
+    head += ["observed order", "Richardson", f"GCI {lv[-1]} (Fs {study['safety_factor']})"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for q, (label, scale, fmt) in GRID_QUANTITIES.items():
+        g = study["quantities"][q]
+        row = [label] + [f"{v * scale:{fmt}}" for v in g["values"]]
+        if g["order"] is None:
+            row += [g["behaviour"], "–", "–"]
+        elif g["extrapolated"] is None:
+            row += [f"{g['order']:.2f} ({g['behaviour']})", "–", "–"]
+        else:
+            row += [f"{g['order']:.2f}", f"{g['extrapolated'] * scale:{fmt}}", f"{100 * g['gci_fine']:.3f} %"]
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def run_grid_study(levels: list[str], parallel: bool, out: Path) -> dict:
+    from dustyfoam.gascase import ensure_gas_case  # the cache runs this module's steps
+
+    summaries = []
+    for level in levels:
+        case = ensure_gas_case(level, parallel)
+        summaries.append(json.loads((case / "postProcessing" / "gasSummary.json").read_text()))
+    study = grid_study(summaries)
+    out.write_text(json.dumps(study, indent=2) + "\n")
+    return study
+
+
+# ----------------------------------------------------------------------------
 
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m dustyfoam.gas", description=__doc__.split("\n")[0])
-    parser.add_argument("step", choices=("check", "init", "summary"))
+    parser.add_argument("step", choices=("check", "init", "map", "summary", "grid-study"))
     parser.add_argument("-case", default=".")
+    parser.add_argument("-source", default=None, help="map: the converged coarser case")
+    parser.add_argument("-levels", nargs=3, default=["xcoarse", "coarse", "medium"], help="grid-study: three levels")
+    parser.add_argument("-parallel", action="store_true", help="grid-study: run missing levels on 2 ranks")
+    parser.add_argument("-o", dest="output", default="gridStudy.json", help="grid-study: output JSON")
     parser.add_argument("-time", default=None, help="summary: time to evaluate (default latest)")
     args = parser.parse_args(argv)
     case = Path(args.case).resolve()
@@ -340,10 +563,18 @@ def main(argv: list[str] | None = None) -> None:
         elif args.step == "init":
             n = write_initial_fields(case)
             print(f"initial field from Billig's bow shock written to {n} cells")
+        elif args.step == "map":
+            if args.source is None:
+                raise GasCaseError("map needs -source DIR (a converged case on a coarser mesh)")
+            n = map_fields(case, Path(args.source).resolve())
+            print(f"initial field mapped from {args.source} to {n} cells")
+        elif args.step == "grid-study":
+            study = run_grid_study(args.levels, args.parallel, Path(args.output))
+            print(grid_table(study))
         else:
             s = write_summary(case, args.time)
             print(json.dumps(asdict(s), indent=2))
-    except (CaseParameterError, GasCaseError, KeyError) as err:
+    except (CaseParameterError, GasCaseError, MeshError, KeyError) as err:
         sys.exit(f"dustyfoam.gas {args.step}: error: {err}")
 
 

@@ -25,26 +25,30 @@ contour node, uniform in angle):
 ``n_contour`` cells lie along the contour from the stagnation point to the widest
 section (each half). The mesh is mirror-symmetric about y = 0 node by node.
 
-Levels: ``xcoarse``, ``coarse`` (the default) and ``medium`` refine by 2 in
-every direction (for Richardson extrapolation); ``paper`` is the paper's mesh
+Levels: ``xcoarse``, ``coarse`` (the default), ``medium`` and ``fine`` refine by
+2 in every direction (for Richardson extrapolation); ``paper`` is the paper's mesh
 (~250 000 cells in the shock layer, 1000 along the contour to the widest
 section, ~15 across the stagnation-point boundary layer).
 
 Usage::
 
-    dustyfoam-mesh [-case DIR] [-level coarse|medium|paper] [-first-cell F] [-growth G] [-o FILE]
+    dustyfoam-mesh [-case DIR] [-level xcoarse|coarse|medium|fine|paper] [-first-cell F] [-growth G] [-o FILE]
 
 reads ``DIR/constant/caseParameters`` (see ``dustyfoam.freestream``) and writes
 MSH 2.2 (``DIR/cylinder.msh`` by default) for ``gmshToFoam``; the patch types
 (``wall``, ``empty``) are set afterwards in ``constant/polyMesh/boundary``.
+Beside the MSH file it writes ``mesh.json``: the level's name and resolution,
+the domain and the cell count, which the summary (``level``) and the grid
+sequencing (same domain) read.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
-from dataclasses import dataclass, replace
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import gmsh
@@ -74,11 +78,12 @@ class MeshLevel:
     """wall-normal growth ratio in the boundary-layer block"""
 
 
-# xcoarse, coarse, medium: a factor-2 sequence (Richardson); paper: the paper's mesh
+# xcoarse, coarse, medium, fine: a factor-2 sequence (Richardson); paper: the paper's mesh
 LEVELS: dict[str, MeshLevel] = {
     "xcoarse": MeshLevel(n_contour=30, n_shock=20, n_free=6, first_cell=0.5, growth=1.25**2),
     "coarse": MeshLevel(n_contour=60, n_shock=40, n_free=12, first_cell=0.25, growth=1.25),
     "medium": MeshLevel(n_contour=120, n_shock=80, n_free=24, first_cell=0.125, growth=1.25**0.5),
+    "fine": MeshLevel(n_contour=240, n_shock=160, n_free=48, first_cell=0.0625, growth=1.25**0.25),
     "paper": MeshLevel(n_contour=1000, n_shock=90, n_free=30, first_cell=0.05, growth=1.1),
 }
 
@@ -311,6 +316,20 @@ def _half(
             patches["inlet"] += [by_curve[c] for c in outer]
 
 
+def write_mesh_record(path: Path, name: str, lev: MeshLevel, dom: Domain, cells: int) -> None:
+    """``mesh.json``: what mesh this is (level name and resolution, domain, cells)."""
+    record = {"level": name, "resolution": asdict(lev), "domain": asdict(dom), "cells": cells}
+    path.write_text(json.dumps(record, indent=2) + "\n")
+
+
+def read_mesh_record(case: Path) -> dict:
+    """The ``mesh.json`` that dustyfoam-mesh wrote in ``case``; ``MeshError`` if there is none."""
+    path = case / "mesh.json"
+    if not path.is_file():
+        raise MeshError(f"no mesh record {path} (the mesh was not made by dustyfoam-mesh)")
+    return json.loads(path.read_text())
+
+
 def read_span(case_parameters: Path) -> float:
     """The entry ``span`` (mesh thickness) of caseParameters, default 1 mm."""
     from foamlib import FoamFile
@@ -339,7 +358,9 @@ def main(argv: list[str] | None = None) -> None:
         params = case / "constant" / "caseParameters"
         fs = read_free_stream(params)
         out = Path(args.output) if args.output else case / "cylinder.msh"
-        n = build(fs, lev, Domain(span=read_span(params)), out)
+        dom = Domain(span=read_span(params))
+        n = build(fs, lev, dom, out)
+        write_mesh_record(out.parent / "mesh.json", args.level, lev, dom, n)
     except (MeshError, CaseParameterError) as err:
         sys.exit(f"dustyfoam-mesh: error: {err}")
     print(f"dustyfoam-mesh: level {args.level}: {n} cells, M = {fs.mach:.3f}, Re_D = {fs.reynolds:.4g} -> {out}")

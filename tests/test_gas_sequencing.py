@@ -1,0 +1,183 @@
+"""The gas case beyond coarse: grid sequencing, the cache's safety, the medium level.
+
+Fast tests (no solver run) check what is refused, by name: unknown levels, a
+sequencing source of another free stream, geometry or an unconverged one, and
+cache entries recorded for other parameters; and that a failed run leaves the
+cache's converged entries alone. The slow tests run (once, then cached in
+build/test-cache) medium sequenced from coarse and medium cold from Billig's
+shock.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from dustyfoam import gascase
+from dustyfoam.gas import GasCaseError, check_source, grid_study, richardson
+from dustyfoam.gascase import GasCacheError, ensure_gas_case, entry_name
+
+GAS = "cylinderM3/gas"
+
+
+def summary(case: Path) -> dict:
+    return json.loads((case / "postProcessing" / "gasSummary.json").read_text())
+
+
+def _meshed(case: Path, level: str = "xcoarse") -> Path:
+    """A case with mesh.json (dustyfoam-mesh only; no OpenFOAM mesh)."""
+    subprocess.run(["dustyfoam-mesh", "-level", level], cwd=case, check=True, capture_output=True)
+    return case
+
+
+def _fake_converged(case: Path) -> Path:
+    out = case / "postProcessing" / "gasSummary.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"converged": True}))
+    return case
+
+
+def _set(case: Path, entry: str, value: str) -> None:
+    subprocess.run(
+        ["foamDictionary", "constant/caseParameters", "-entry", entry, "-set", value],
+        cwd=case, check=True, capture_output=True,
+    )
+
+
+# --- refused by name
+
+
+def test_unknown_level_refused_by_the_cache() -> None:
+    proc = subprocess.run(
+        ["python", "-m", "dustyfoam.gascase", "path", "-level", "superfine"], capture_output=True, text=True
+    )
+    assert proc.returncode != 0
+    assert "unknown gas level 'superfine'" in proc.stderr
+    with pytest.raises(GasCacheError, match="'superfine'"):
+        entry_name("superfine", False, False)
+
+
+def test_source_of_another_free_stream_refused(case_copy, tmp_path: Path) -> None:
+    case = _meshed(case_copy(GAS))
+    other = _fake_converged(_meshed(gascase.copy_case(case, tmp_path / "other")))
+    _set(other, "TInf", "100")
+    with pytest.raises(GasCaseError, match="'TInf' = 100"):
+        check_source(case, other)
+
+
+def test_source_of_another_geometry_refused(case_copy, tmp_path: Path) -> None:
+    case = _meshed(case_copy(GAS))
+    other = _fake_converged(_meshed(gascase.copy_case(case, tmp_path / "other")))
+    record = json.loads((other / "mesh.json").read_text())
+    record["domain"]["upstream"] = 2.0
+    (other / "mesh.json").write_text(json.dumps(record))
+    with pytest.raises(GasCaseError, match="'upstream'"):
+        check_source(case, other)
+
+
+def test_unconverged_source_refused(case_copy, tmp_path: Path) -> None:
+    case = _meshed(case_copy(GAS))
+    other = _meshed(gascase.copy_case(case, tmp_path / "other"))
+    with pytest.raises(GasCaseError, match="not a converged run"):
+        check_source(case, other)
+
+
+def test_cache_entry_of_other_parameters_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(gascase, "CACHE_DIR", tmp_path)
+    name = entry_name("coarse", False, False)
+    entry = _fake_converged(tmp_path / name)
+    record = gascase._record("coarse", False, False, gascase.GAS_TUTORIAL)
+    record["caseParameters"]["TInf"] = 100.0
+    (entry / "cacheEntry.json").write_text(json.dumps(record))
+    with pytest.raises(GasCacheError, match=f"{name}.*'TInf' = 100"):
+        ensure_gas_case("coarse")
+    record = gascase._record("coarse", False, False, gascase.GAS_TUTORIAL)
+    record["level"] = "medium"
+    (entry / "cacheEntry.json").write_text(json.dumps(record))
+    with pytest.raises(GasCacheError, match="'level' = 'medium'"):
+        ensure_gas_case("coarse")
+
+
+def test_failed_run_leaves_converged_entries_alone(
+    case_copy, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    cache = tmp_path / "cache"
+    monkeypatch.setattr(gascase, "CACHE_DIR", cache)
+    case = case_copy(GAS)
+    # A converged entry of these inputs is used as it is (never rerun) ...
+    name = entry_name("xcoarse", False, False, case)
+    entry = _fake_converged(cache / name)
+    (entry / "cacheEntry.json").write_text(json.dumps(gascase._record("xcoarse", False, False, case)))
+    before = (entry / "postProcessing" / "gasSummary.json").read_text()
+    assert ensure_gas_case("xcoarse", tutorial=case) == entry
+    # ... and a run that fails (capped at 20 iterations: no steady state) creates
+    # no entry of its own and touches none
+    subprocess.run(
+        ["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "20"],
+        cwd=case, check=True, capture_output=True,
+    )
+    with pytest.raises(RuntimeError, match="failed|did not converge"):
+        ensure_gas_case("xcoarse", tutorial=case)
+    failed = [p.name for p in cache.iterdir() if p.name.endswith(".failed")]
+    assert len(failed) == 1
+    assert not (cache / failed[0].removesuffix(".failed") / "postProcessing").exists()
+    assert (entry / "postProcessing" / "gasSummary.json").read_text() == before
+
+
+def test_cold_allrun_option_and_unknown_option(case_copy) -> None:
+    case = case_copy(GAS)
+    proc = subprocess.run(["./Allrun", "-level", "medium", "-hot"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert "unknown option '-hot'" in proc.stderr
+
+
+# --- grid-study arithmetic
+
+
+def test_richardson_recovers_a_second_order_sequence() -> None:
+    exact, c = 1.2, 0.01
+    f = [exact + c * h**2 for h in (4.0, 2.0, 1.0)]
+    g = richardson(*f)
+    assert g["order"] == pytest.approx(2.0, rel=1e-12)
+    assert g["extrapolated"] == pytest.approx(exact, rel=1e-12)
+    assert g["gci_fine"] == pytest.approx(1.25 * abs((f[2] - f[1]) / f[2]) / 3, rel=1e-12)
+    assert richardson(1.0, 2.0, 1.5)["behaviour"] == "oscillatory"
+
+
+def test_grid_study_needs_one_ratio() -> None:
+    s = {"level": "coarse", "cells": 1, "iterations": 1, "converged": True, "p_pitot_Pa": 1, "standoff_billig_m": 1}
+    with pytest.raises(GasCaseError, match="not three consecutive levels"):
+        grid_study([dict(s, level="coarse"), dict(s, level="medium"), dict(s, level="paper")])
+
+
+# --- the medium level (slow: minutes, then cached)
+
+
+@pytest.fixture(scope="module")
+def medium_case() -> Path:
+    return ensure_gas_case("medium", parallel=True)
+
+
+@pytest.mark.slow
+def test_medium_converges(medium_case: Path) -> None:
+    s = summary(medium_case)
+    assert s["converged"], "stopped by the iteration cap, not by the steady-state criterion"
+    assert s["level"] == "medium" and s["start"] == "coarse"
+    assert s["Pr"] == pytest.approx(0.71)
+    assert 6.1e-3 <= s["standoff_m"] <= 6.8e-3
+    assert s["p_stag_Pa"] == pytest.approx(s["p_pitot_Pa"], rel=0.005)
+    assert s["q_stag_W_m2"] < 0
+    log = (medium_case / "log.rhoCentralRKFoam").read_text()
+    assert "steady state reached" in log
+
+
+@pytest.mark.slow
+def test_sequenced_medium_agrees_with_cold_medium(medium_case: Path) -> None:
+    cold = summary(ensure_gas_case("medium", parallel=True, cold=True))
+    seq = summary(medium_case)
+    assert cold["start"] == "billig"
+    for key in ("standoff_m", "p_stag_Pa", "cd", "q_stag_W_m2"):
+        assert seq[key] == pytest.approx(cold[key], rel=0.002), key
