@@ -7,6 +7,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
     python benchmarks/gas/bench_gas.py paper-cost [-iterations 30]
     python benchmarks/gas/bench_gas.py wall [-level coarse] [-first-cell 0.1 ...]
     python benchmarks/gas/bench_gas.py lts-vs-global [-level coarse] [-first-cell 0.05] [-max-minutes 15]
+    python benchmarks/gas/bench_gas.py sequence [-levels coarse medium] [-np 2] [-reuse]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
 ``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
@@ -27,6 +28,13 @@ write fields every ``-write`` steps; the wall time to the same answer is
 the first written time after which the standoff and q_stag stay within 1% of
 the LTS steady answer.
 
+``sequence`` is the tutorial's own path to a level: ``Allrun(-parallel) -level
+L`` with grid sequencing (coarse, then each finer level from the converged
+coarser one), in a fresh, empty cache under build/bench/gas/cache (as on a fresh
+clone), or with ``-reuse`` reading the converged entries of the project cache
+(build/test-cache). Per level: cells, start, iterations, CPU and wall time of
+the solver, and the answer.
+
 Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
 """
 
@@ -45,8 +53,9 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+from dustyfoam import gascase
 from dustyfoam.foamrun import PROJECT_DIR, check_environment, copy_case
-from dustyfoam.gas import GasSummary, summarize
+from dustyfoam.gas import GasSummary, solver_log, summarize
 
 TUTORIAL = PROJECT_DIR / "tutorials" / "cylinderM3" / "gas"
 OUT = PROJECT_DIR / "build" / "bench" / "gas"
@@ -180,8 +189,8 @@ def paper_cost(iterations: int) -> dict:
     pre = time.perf_counter() - start
     set_entry(case, "system/controlDict", "endTime", str(iterations))
     set_entry(case, "system/controlDict", "writeInterval", str(10 * iterations))
-    log = case / "log.rhoCentralFoam"
-    log.write_text(sh(["rhoCentralFoam"], cwd=case).stdout)
+    log = solver_log(case)
+    log.write_text(sh([log.name.removeprefix("log.")], cwd=case).stdout)
     clocks = [float(line.split()[2]) for line in log.read_text().splitlines() if line.startswith("ExecutionTime")]
     skip = len(clocks) // 3  # leave out start-up
     per_it = (clocks[-1] - clocks[skip]) / (len(clocks) - 1 - skip)
@@ -331,6 +340,48 @@ def lts_table(r: dict) -> str:
 
 
 # ----------------------------------------------------------------------------
+# grid sequencing, level by level
+# ----------------------------------------------------------------------------
+
+
+def sequence(levels: list[str], nprocs: int, reuse: bool) -> list[dict]:
+    """Converged levels through the cache (sequenced); a fresh cache unless ``reuse``."""
+    if not reuse:
+        fresh = OUT / "cache"
+        if fresh.exists():
+            shutil.rmtree(fresh)
+        gascase.CACHE_DIR = fresh
+    parallel = nprocs > 1
+    start = time.perf_counter()
+    gascase.ensure_gas_case(levels[-1], parallel)
+    total = time.perf_counter() - start
+    rows = []
+    for level in levels:
+        case = gascase.cached_case(level, parallel) or gascase.cached_case(level, not parallel)
+        if case is None:
+            sys.exit(f"level {level}: no converged cache entry")
+        s = json.loads((case / "postProcessing" / "gasSummary.json").read_text())
+        s.update(nprocs=2 if "parallel" in case.name else 1, entry=case.name)
+        rows.append(s)
+    rows[-1]["total_wall_s"] = None if reuse else total
+    return rows
+
+
+def sequence_table(rows: list[dict]) -> str:
+    lines = [
+        "| level | cells | start | ranks | iterations | converged | CPU [s] | wall [s] | standoff [mm] | p_stag [Pa] | cd | q_stag [W/m²] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['level']} | {r['cells']} | {r['start']} | {r['nprocs']} | {r['iterations']} | "
+            f"{'yes' if r['converged'] else 'no'} | {r['cpu_time_s']:.0f} | {r['wall_time_s']:.0f} | "
+            f"{r['standoff_m'] * 1e3:.3f} | {r['p_stag_Pa']:.0f} | {r['cd']:.4f} | {r['q_stag_W_m2']:.0f} |"
+        )
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------
 
 
 def save(name: str, data: object) -> None:
@@ -361,6 +412,10 @@ def main() -> None:
     p = sub.add_parser("wall")
     p.add_argument("-level", default="coarse")
     p.add_argument("-first-cell", type=float, nargs="+", default=[0.1])
+    p = sub.add_parser("sequence")
+    p.add_argument("-levels", nargs="+", default=["coarse", "medium"])
+    p.add_argument("-np", type=int, default=2)
+    p.add_argument("-reuse", action="store_true", help="read the project cache instead of a fresh one")
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -379,8 +434,14 @@ def main() -> None:
         save("paper-cost", paper_cost(args.iterations))
     elif args.cmd == "lts-vs-global":
         save("lts-vs-global", lts_vs_global(args.level, args.first_cell, args.max_minutes, args.write))
+    elif args.cmd == "sequence":
+        save("sequence", sequence(args.levels, args.np, args.reuse))
 
     levels, paper, lts, wall = load("levels"), load("paper-cost"), load("lts-vs-global"), load("wall")
+    seq = load("sequence")
+    if seq:
+        print(sequence_table(seq))
+        print()
     if levels:
         print(levels_table(levels))
     if wall:
