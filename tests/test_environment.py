@@ -123,7 +123,9 @@ def test_venv_of_a_vanished_python_is_made_anew(tmp_path: Path) -> None:
 def test_venv_of_another_python_is_made_anew(tmp_path: Path) -> None:
     host = subprocess.run([_host_python(), "-c", "import sys; print(sys.base_prefix)"],
                           capture_output=True, text=True, check=True).stdout.strip()
-    others = [p for p in ("/usr/bin/python3", "/usr/local/bin/python3") if Path(p).exists()]
+    candidates = ["/usr/bin/python3", "/usr/local/bin/python3",
+                  *map(str, sorted(Path.home().glob(".pyenv/versions/*/bin/python3")))]
+    others = [p for p in candidates if Path(p).exists()]
     other = next((p for p in others if subprocess.run(
         [p, "-c", "import sys, venv; print(sys.base_prefix)"], capture_output=True, text=True
     ).stdout.strip() not in ("", host)), None)

@@ -266,3 +266,13 @@ def test_unknown_entry_points_to_the_included_file(tmp_path: Path) -> None:
     proc = set_cli(case, "cloudProperties", "a_pn", "0.7", check=False)
     assert proc.returncode == 1
     assert "#includes $FOAM_CASE/constant/caseParameters" in proc.stderr, proc.stderr
+
+
+def test_dry_run_shows_the_diff_and_writes_nothing(tmp_path: Path) -> None:
+    case = copy_case(TUTORIALS / "cylinderM3" / "particles", tmp_path / "particles")
+    before = (case / "constant" / "cloudParameters").read_text()
+    proc = set_cli(case, "cloudParameters", "volumeFraction", "1e-3", "--dry-run")
+    assert "-volumeFraction  1e-4;       // alpha_p_inf" in proc.stdout
+    assert "+volumeFraction  1e-3;       // alpha_p_inf" in proc.stdout
+    assert "not written" in proc.stdout
+    assert (case / "constant" / "cloudParameters").read_text() == before

@@ -179,6 +179,8 @@ def _set_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("assignments", nargs="+", metavar="ENTRY VALUE",
                         help="entry (a/b for b inside the sub-dictionary a) and its new value,"
                              " as OpenFOAM text: 1e-4, '(600 0 0)', '\"../gas\"', '{ prism 1; }'")
+    parser.add_argument("--dry-run", action="store_true",
+                        help="print the lines that would change (a unified diff), write nothing")
 
 
 def _set_run(args: argparse.Namespace) -> int:
@@ -191,11 +193,15 @@ def _set_run(args: argparse.Namespace) -> int:
         return 2
     pairs = list(zip(items[0::2], items[1::2]))
     try:
-        changes = dictedit.set_entries(args.case, args.file, pairs)
+        edit = dictedit.set_entries(args.case, args.file, pairs, write=not args.dry_run)
     except dictedit.DictEditError as err:
         print(f"{PROG} set: error: {args.file}: {err}", file=sys.stderr)
         return 1
-    for entry, old, new in changes:
+    if args.dry_run:
+        print(edit.diff(), end="")
+        print(f"(--dry-run: {edit.path} not written)")
+        return 0
+    for entry, old, new in edit.changes:
         print(f"{args.file}: {entry}: {old} -> {new}")
     return 0
 

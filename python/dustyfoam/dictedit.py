@@ -340,13 +340,29 @@ def resolve_file(case: Path, name: str) -> Path:
     raise DictEditError(f"no dictionary {name} in {case} (nor in its constant/ or system/)")
 
 
-def set_entries(case: Path, name: str, pairs: list[tuple[str, str]]) -> list[tuple[str, str, str]]:
+@dataclass
+class Edit:
+    """One file's edit: its path, the text before and after, (entry, old, new) of each value."""
+
+    path: Path
+    before: str
+    after: str
+    changes: list[tuple[str, str, str]]
+
+    def diff(self) -> str:
+        """The unified diff of the edit."""
+        return "".join(difflib.unified_diff(
+            self.before.splitlines(keepends=True), self.after.splitlines(keepends=True),
+            fromfile=str(self.path), tofile=str(self.path)))
+
+
+def set_entries(case: Path, name: str, pairs: list[tuple[str, str]], write: bool = True) -> Edit:
     """Set several entries of one file; all are checked before the file is written.
 
-    Returns (entry, old value, new value) for each.
+    ``write=False`` only checks and returns the edit.
     """
     path = resolve_file(Path(case), name)
-    text = path.read_text()
+    before = text = path.read_text()
     changes = []
     for entry, value in pairs:
         try:
@@ -355,8 +371,9 @@ def set_entries(case: Path, name: str, pairs: list[tuple[str, str]]) -> list[tup
             raise DictEditError(str(err) + _include_hint(text)) from None
         text = set_entry(text, entry, value)
         changes.append((entry, old, get_entry(text, entry)))
-    path.write_text(text)
-    return changes
+    if write:
+        path.write_text(text)
+    return Edit(path, before, text, changes)
 
 
 def _include_hint(text: str) -> str:
