@@ -34,7 +34,15 @@ def coarse_gas_case() -> Path:
     """Folder of the converged coarse gas case (run once, shared by all workers and sessions).
 
     Read-only: copy what you need to change. See dustyfoam.gascase.ensure_gas_case.
+    ``DUSTYFOAM_TEST_GAS_CASE`` names a finished gas case to use instead (while
+    the gas tutorial itself is being changed).
     """
+    import os
+
     from dustyfoam.gascase import ensure_gas_case
+
+    given = os.environ.get("DUSTYFOAM_TEST_GAS_CASE")
+    if given:
+        return Path(given)
 
     return ensure_gas_case("coarse")

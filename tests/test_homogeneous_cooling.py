@@ -213,8 +213,8 @@ def test_restart_continues_exactly(cooling: Path, tmp_path: Path) -> None:
     set_entries(cooling, endTime="1.5e-4", nWrites="1")
     run(["./Allrun"], cwd=cooling)
     set_entries(cooling, endTime="3e-4", nWrites="2")
-    # a longer run is a change of the inputs: continued explicitly
-    run(["dustyParcelFoam", "-newParameters"], cwd=cooling, log="dustyParcelFoam.restart")
+    # a longer run is no change of the scenario: continued as it is
+    run(["dustyParcelFoam"], cwd=cooling, log="dustyParcelFoam.restart")
     d = C.read_temperatures(cooling)
     assert len(d["t"]) == len(d_whole["t"])
     for key in ("T_tr", "T_rot", "collisions"):

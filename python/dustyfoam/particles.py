@@ -27,6 +27,7 @@ import csv
 import difflib
 import json
 import math
+import re
 import shutil
 import sys
 from dataclasses import dataclass
@@ -97,15 +98,50 @@ def _n_cells(mesh: Path) -> int:
     return int(owner.max()) + 1
 
 
+def read_internal_field(path: Path) -> NDArray[np.float64] | None:
+    """The internalField of a volScalarField/volVectorField file (None if uniform).
+
+    A small strict reader (ASCII or binary, double precision): a field cut off
+    or malformed raises ``ParticleCaseError`` at once instead of being parsed
+    at length by a general parser.
+    """
+    raw = path.read_bytes()
+    head = raw[:4000].decode("latin-1")
+    binary = re.search(r"format\s+binary\s*;", head) is not None
+    m = re.search(rb"internalField\s+(uniform|nonuniform)", raw)
+    if m is None:
+        raise ParticleCaseError(f"gas field {path}: no internalField")
+    if m.group(1) == b"uniform":
+        return None
+    m2 = re.compile(rb"\s+List<(scalar|vector)>\s+(\d+)\s*\(").match(raw, m.end())
+    if m2 is None:
+        raise ParticleCaseError(f"gas field {path}: internalField is not a List<scalar|vector>")
+    ncomp = 1 if m2.group(1) == b"scalar" else 3
+    n = int(m2.group(2))
+    start = m2.end()
+    if binary:
+        end = start + 8 * ncomp * n
+        if len(raw) < end + 1 or raw[end:end + 1] != b")":
+            raise ParticleCaseError(f"gas field {path}: internalField cut off (truncated file?)")
+        values = np.frombuffer(raw, dtype="<f8", count=ncomp * n, offset=start)
+    else:
+        end = raw.find(b";", start)
+        if end < 0:
+            raise ParticleCaseError(f"gas field {path}: internalField cut off (truncated file?)")
+        body = raw[start:end].replace(b"(", b" ").replace(b")", b" ").split()
+        try:
+            values = np.array([float(v) for v in body], dtype=float)
+        except ValueError as err:
+            raise ParticleCaseError(f"gas field {path}: unreadable value ({err})") from err
+        if values.size != ncomp * n:
+            raise ParticleCaseError(f"gas field {path}: {values.size // ncomp} values of {n} (truncated?)")
+    return values.reshape(n, ncomp) if ncomp > 1 else values
+
+
 def _check_gas_field(path: Path, n_cells: int) -> None:
     """A gas field is readable, has one value per cell and is finite."""
-    from foamlib import FoamFieldFile
-
-    try:
-        values = np.asarray(FoamFieldFile(path).internal_field, dtype=float)
-    except Exception as err:  # noqa: BLE001 - any parse failure is a broken field
-        raise ParticleCaseError(f"gas field {path}: unreadable ({err.__class__.__name__}: {err})") from err
-    if values.ndim == 0:
+    values = read_internal_field(path)
+    if values is None:
         return  # uniform
     if values.shape[0] != n_cells:
         raise ParticleCaseError(f"gas field {path}: {values.shape[0]} values for {n_cells} cells (truncated?)")
@@ -139,9 +175,9 @@ def import_gas(
     case = case.resolve()
     if gas_case == case or case in gas_case.parents:
         raise ParticleCaseError(f"gasCase {gas_case}: is the particle case itself (or inside it)")
+    _check_gas_summary(gas_case, allow_unconverged)
     if not (gas_case / "constant" / "polyMesh" / "owner").is_file():
         raise ParticleCaseError(f"gas case {gas_case}: no mesh in constant/polyMesh")
-    _check_gas_summary(gas_case, allow_unconverged)
     times = [t for t in time_dirs(gas_case) if float(t) > 0]
     if time == "latest":
         if not times:

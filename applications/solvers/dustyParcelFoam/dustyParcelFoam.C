@@ -25,7 +25,8 @@ Description
     directory frozenGas.gasTime of the case (default: the start time); at a
     restart from a later time only the parcels and the cloud's state are
     read from there. The run ends at endTime, or, with stopWhenFinished,
-    once the injection is done and no parcel is left.
+    once the injection is done and no parcel is left; the last step is
+    written whatever the write interval.
 
     Data safety: every written time directory gets the marker file
     <time>/uniform/writeComplete after all its files.  On start, a time
@@ -164,7 +165,13 @@ int main(int argc, char *argv[])
         cloud.evolve();
 
         const bool finished = stopWhenFinished && cloud.finished();
-        if (finished)
+
+        // The last step is always written, whatever the write interval
+        const bool last =
+            runTime.value() + 0.5*runTime.deltaTValue()
+          > runTime.endTime().value();
+
+        if (finished || last)
         {
             runTime.writeAndEnd();
         }
@@ -187,6 +194,15 @@ int main(int argc, char *argv[])
             break;
         }
     }
+
+    if (step == 0)
+    {
+        WarningInFunction
+            << "no time step run: the start time " << runTime.timeName()
+            << " is at endTime " << runTime.endTime().value()
+            << " (startFrom latestTime on a finished run?)" << endl;
+    }
+    Info<< "\nTime steps run: " << step << nl;
 
     Info<< "\nExecutionTime = " << runTime.elapsedCpuTime() << " s"
         << "  ClockTime = " << runClock.elapsedTime() << " s"

@@ -19,7 +19,9 @@ License
 
 const Foam::wordList Foam::cloudScenario::outputOnlyEntries
 ({
-    "FoamFile", "parcelHistory", "phaseFields"
+    "FoamFile", "parcelHistory", "phaseFields",
+    // run control of a case's parameter file included in the properties
+    "endTime", "nWrites", "writeInterval", "infoInterval"
 });
 
 

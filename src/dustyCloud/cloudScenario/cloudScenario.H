@@ -24,7 +24,9 @@ Description
     refuses to continue a run whose inputs have changed, naming each entry
     that differs (old and new value), unless the user asks for it
     (dustyParcelFoam -newParameters). Entries that only select output
-    (\c parcelHistory, \c phaseFields) are not part of it.
+    (\c parcelHistory, \c phaseFields) and the run control that a case's
+    parameter file may bring into the properties (\c endTime, \c nWrites,
+    \c writeInterval, \c infoInterval) are not part of it.
 
     The gas sums are compared to a relative 1e-9, since their order of
     summation depends on the decomposition; everything else exactly (at

@@ -18,6 +18,7 @@ License
 #include "meshTools.H"
 #include "emptyPolyPatch.H"
 #include "csvFile.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -155,14 +156,15 @@ void Foam::DustyCloud<ParcelType>::readState(const bool newParameters)
                 << " explicitly: dustyParcelFoam -newParameters"
                 << exit(FatalIOError);
         }
-        Warning
-            << "Continuing time " << runTime.timeName() << " with new inputs"
-            << " (-newParameters); changed entries (written -> now):" << nl;
+        OStringStream list;
         for (const string& d : diffs)
         {
-            Warning << "    " << d.c_str() << nl;
+            list<< nl << "    " << d.c_str();
         }
-        Warning << endl;
+        WarningInFunction
+            << "Continuing time " << runTime.timeName() << " with new inputs"
+            << " (-newParameters); changed entries (written -> now):"
+            << list.str().c_str() << endl;
     }
 
     // Every rank continues its own counters when it reads the state it
