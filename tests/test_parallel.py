@@ -67,6 +67,18 @@ def decompose_dict(case: Path, n: int, method: str, split: tuple[int, int, int])
     )
 
 
+def _no_results(folder: str, names: list[str]) -> list[str]:
+    """copytree filter: no time directories, processors, logs or postProcessing."""
+    def is_time(n: str) -> bool:
+        try:
+            float(n)
+        except ValueError:
+            return False
+        return True
+
+    return [n for n in names if is_time(n) or n.startswith(("processor", "log.")) or n == "postProcessing"]
+
+
 def mpirun_env(case: Path) -> dict[str, str]:
     env = dict(os.environ, PWD=str(case))
     env["FOAM_MPIRUN_FLAGS"] = "--oversubscribe"
@@ -254,10 +266,9 @@ def test_cooling_box_on_more_ranks(case_copy: Callable[[str], Path], n: int, spl
     ref = case_copy("validation/homogeneousCooling")
     run(["./Allrun"], cwd=ref)
     case = ref.parent / f"ranks{n}"
-    shutil.copytree(ref, case, ignore=shutil.ignore_patterns("processor*", "log.*", "postProcessing", "0.*", "[1-9]*"))
+    shutil.copytree(ref, case, ignore=_no_results)
     decompose_dict(case, n, "simple", split)
-    for f in case.glob("log.*"):
-        f.unlink()
+    shutil.copytree(case / "0.orig", case / "0")
     run(["blockMesh"], cwd=case, log="blockMesh")
     run(["python", "-m", "dustyfoam.cooling", "parameters", "."], cwd=case, log="parameters")
     run(["decomposePar", "-force"], cwd=case, log="decomposePar")
@@ -285,3 +296,24 @@ def test_state_is_per_rank(prepared: Path) -> None:
         total = s["counters"]["injected"]
     assert sum(shares) == total == P.read_counters(prepared, "0.0001")["injected"] > 0
     assert json.loads((prepared / "postProcessing" / "cloud" / "0.0001.json").read_text())["ranks"] == 3
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n,split", [(3, (3, 1, 1)), (4, (2, 2, 1))])
+def test_cloud_block_on_more_ranks(case_copy: Callable[[str], Path], n: int, split: tuple[int, int, int]) -> None:
+    """cloudBlock injection in the relaxation box: the serial parcels on n ranks."""
+    ref = case_copy("validation/particleRelaxation")
+    run(["./Allrun"], cwd=ref)
+    case = ref.parent / f"ranks{n}"
+    shutil.copytree(ref, case, ignore=_no_results)
+    decompose_dict(case, n, "simple", split)
+    shutil.copytree(case / "0.orig", case / "0")
+    run(["blockMesh"], cwd=case, log="blockMesh")
+    run(["python", "-m", "dustyfoam", "relaxation", "parameters", "."], cwd=case, log="parameters")
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    run_parallel(case, n, "dustyParcelFoam")
+    run(["reconstructPar", "-latestTime"], cwd=case, log="reconstructPar")
+    last = [t for t in P.time_dirs(ref) if float(t) > 0][-1]
+    ta, tb = parcel_table(ref, last), parcel_table(case, last)
+    assert ta.shape == tb.shape and ta.shape[0] > 0
+    np.testing.assert_allclose(ta, tb, rtol=1e-12, atol=1e-300)
