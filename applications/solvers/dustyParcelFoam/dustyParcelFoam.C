@@ -70,6 +70,7 @@ Usage
 #include "dustyCloud.H"
 #include "clockTime.H"
 #include "OFstream.H"
+#include "IFstream.H"
 #include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -144,6 +145,13 @@ int main(int argc, char *argv[])
 
     Info<< "Constructing cloud " << cloudName << nl << endl;
     dustyCloud cloud(cloudName, mesh, args.found("newParameters"));
+    {
+        // The project's version: the first line of $DUSTYFOAM_DIR/VERSION
+        string version("unknown");
+        IFstream versionFile(fileName(getEnv("DUSTYFOAM_DIR"))/"VERSION");
+        if (versionFile.good()) { versionFile.getLine(version); }
+        Info<< "dustyFoam version " << version.c_str() << nl << endl;
+    }
 
     if (checkInputs)
     {
