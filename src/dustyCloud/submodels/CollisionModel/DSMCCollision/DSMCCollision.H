@@ -20,7 +20,7 @@ Description
     in every cell, with the binary collision of rough inelastic hard
     spheres of eqs. (13)-(15) (roughSphereCollision, libparticleCollision).
     Every particle is a hard sphere of its volume-equivalent radius rEq
-    (DESIGN.md sect. 3), mass m = rho 4/3 pi rEq^3 and I = 2/5 m rEq^2.
+    (doc/model-readings.md sect. 9), mass m = rho 4/3 pi rEq^3 and I = 2/5 m rEq^2.
 
     Sign convention: eq. (15) as printed, U_t+ = a_pt U_t-; the
     kinetic-theory literature's tangential restitution is beta = -a_pt
