@@ -15,7 +15,7 @@ Description
     The paper's particle-wall collision model (sect. 2, eqs. 1-5) for a
     sphere, in its closed form (one contact; librigidParticle's
     NonSphericalRebound::reboundSphere): normal restitution of the contact
-    point by Lashkov's law (DESIGN.md sect. 3 reading, A = 0.1, n = 0.61),
+    point by Lashkov's law (doc/model-readings.md sect. 1, A = 0.1, n = 0.61),
     tangential impulse proportional to the normal one and to the mean
     tangential slip, C_f = exp(r_c.V/|r_c||V|). The parcel's spin enters
     and leaves the rebound. Coefficients: see NonSphericalRebound.H.
