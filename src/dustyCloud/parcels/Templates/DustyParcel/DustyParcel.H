@@ -25,7 +25,7 @@ Description
     \f]
     with the drag rate k = 3 mu (C_D Re)/(16 rho_p r^2), the Magnus
     acceleration a_M = f_M/m and the rotational rate k_omega = l_p/(I |Omega -
-    omega|) of the volume-equivalent sphere (DESIGN.md sect. 3). Each
+    omega|) of the volume-equivalent sphere (doc/model-readings.md sect. 7). Each
     sub-step is integrated exactly for rates frozen at the predicted mid-step
     state (exponential midpoint rule): second order in the step and stable,
     bounded and exact in the limit for steps far beyond the response time.
