@@ -16,7 +16,7 @@ Description
     A uniform "gas" of spherical particles in the whole mesh at time SOI,
     with Maxwellian translational and rotational velocities: the initial
     state of the homogeneous-cooling verification of the DSMC collisions
-    (sect. 5; issue 5).
+    (paper sect. 5; tutorials/validation/homogeneousCooling).
 
     Real particles: number density n [1/m^3] over the mesh volume sum(V)
     (a 2D mesh: area x thickness), diameter d, density rho_p, mass
