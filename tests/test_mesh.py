@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import re
 import shutil
@@ -22,18 +23,18 @@ PARAMS = PROJECT_DIR / "tutorials" / GAS / "constant" / "caseParameters"
 
 
 def test_unknown_level_is_named() -> None:
-    with pytest.raises(MeshError, match="'fine'"):
-        level("fine")
+    with pytest.raises(MeshError, match="'superfine'"):
+        level("superfine")
 
 
 def test_unknown_level_cli_stops_with_message(tmp_path: Path) -> None:
     (tmp_path / "constant").mkdir()
     shutil.copy(PARAMS, tmp_path / "constant")
     proc = subprocess.run(
-        ["dustyfoam-mesh", "-case", str(tmp_path), "-level", "fine"], capture_output=True, text=True
+        ["dustyfoam-mesh", "-case", str(tmp_path), "-level", "superfine"], capture_output=True, text=True
     )
     assert proc.returncode != 0
-    assert "unknown mesh level 'fine'" in proc.stderr
+    assert "unknown mesh level 'superfine'" in proc.stderr
 
 
 @pytest.mark.parametrize("entry, value", [("TInf", "-88.7"), ("Tw", "-300"), ("D", "0")])
@@ -75,6 +76,28 @@ def test_levels_refine() -> None:
     fs = read_free_stream(PARAMS)
     counts = [cell_count(LEVELS[n], ray_layout(fs, LEVELS[n], Domain())) for n in ("coarse", "medium", "paper")]
     assert counts == sorted(counts)
+
+
+def test_ratio_two_family() -> None:
+    """xcoarse, coarse, medium, fine: every direction and the wall resolution refined by 2."""
+    fs = read_free_stream(PARAMS)
+    names = ("xcoarse", "coarse", "medium", "fine")
+    counts = [cell_count(LEVELS[n], ray_layout(fs, LEVELS[n], Domain())) for n in names]
+    for a, b, ca, cb in zip(names, names[1:], counts, counts[1:]):
+        la, lb = LEVELS[a], LEVELS[b]
+        assert (lb.n_contour, lb.n_shock, lb.n_free) == (2 * la.n_contour, 2 * la.n_shock, 2 * la.n_free)
+        assert lb.first_cell == pytest.approx(la.first_cell / 2)
+        assert lb.growth == pytest.approx(la.growth**0.5)
+        assert 3.9 <= cb / ca <= 4.0
+
+
+def test_mesh_record(tmp_path: Path) -> None:
+    (tmp_path / "constant").mkdir()
+    shutil.copy(PARAMS, tmp_path / "constant")
+    subprocess.run(["dustyfoam-mesh", "-case", str(tmp_path), "-level", "xcoarse"], check=True, capture_output=True)
+    record = json.loads((tmp_path / "mesh.json").read_text())
+    assert record["level"] == "xcoarse" and record["cells"] == 1920
+    assert record["domain"]["upstream"] == Domain().upstream
 
 
 @pytest.fixture(scope="module")

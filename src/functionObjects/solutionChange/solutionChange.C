@@ -133,9 +133,9 @@ bool Foam::functionObjects::solutionChange::steadyMonitor
 ) const
 {
     const DynamicList<Tuple2<label, scalar>>& h = monitorHistory_[monitori];
-    if (h.empty() || iteration - h.first().first() < window_ - 1)
+    if (h.empty() || firstIteration_ < 0 || iteration - firstIteration_ < window_)
     {
-        return false;   // window not full yet
+        return false;   // not yet a full window of samples
     }
 
     scalar mean = 0;
@@ -207,6 +207,7 @@ Foam::functionObjects::solutionChange::solutionChange
     window_(1),
     progressInterval_(1),
     nStartUp_(0),
+    firstIteration_(-1),
     lastProgress_(-1)
 {
     if (read(dict))
@@ -356,6 +357,10 @@ bool Foam::functionObjects::solutionChange::execute()
         missing = max(missing, orders_ - fallen);
     }
     setProperty("maxChange", maxChange_);
+    if (firstIteration_ < 0)
+    {
+        firstIteration_ = iteration;
+    }
 
     missingHistory_.append(Tuple2<label, scalar>(iteration, missing));
     trim(missingHistory_, iteration - window_ + 1);

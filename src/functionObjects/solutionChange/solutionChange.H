@@ -164,6 +164,9 @@ class solutionChange
         //- Recent samples (iteration, orders still missing, worst field)
         DynamicList<Tuple2<label, scalar>> missingHistory_;
 
+        //- Iteration of the first measurement of this run
+        label firstIteration_;
+
         //- Iteration of the last progress line
         label lastProgress_;
 
