@@ -1,4 +1,4 @@
-"""Bad input, table-driven (issue 7 section 2).
+"""Bad input, table-driven: every entry's refusal message.
 
 Every row sets one entry of a case or model dictionary to something illegal
 (missing, wrong type, out of range, an unknown name) and runs the case's own

@@ -35,7 +35,7 @@ def cylinder(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> Path:
 
 
 def lashkov_an(speed: float, sin_alpha: float, A: float = 0.1, n: float = 0.61) -> float:
-    """DESIGN.md's reading of the normal restitution of the contact point."""
+    """The reading of the normal restitution (doc/model-readings.md sect. 1) of the contact point."""
     return 1.0 - (1.0 - math.exp(-A * speed**n)) * sin_alpha
 
 

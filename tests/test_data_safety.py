@@ -1,4 +1,4 @@
-"""Restart and data safety of the particle solver (issue 7 section 3).
+"""Restart and data safety of the particle solver (kills, restarts, half-written times).
 
 - A run killed mid-way (SIGTERM, SIGKILL) restarts from its last written time
   and ends like the uninterrupted run: the same parcels byte for byte, the
@@ -60,7 +60,7 @@ def _solver(case: Path) -> subprocess.Popen[bytes]:
 def _assert_same_result(a: Path, b: Path) -> None:
     """The same parcels byte for byte; the same wall statistics: integer
     counts exactly, sums to 1e-9 (the wall statistics' sums are continued
-    from cloudState to ~10 significant digits, see the report of issue 7)."""
+    from cloudState to ~10 significant digits: the state file's precision)."""
     for f in FIELDS:
         fa = a / END / "lagrangian" / "cloud" / f
         fb = b / END / "lagrangian" / "cloud" / f

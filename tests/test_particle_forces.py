@@ -22,8 +22,8 @@ from dustyfoam import correlations as corr
 
 REL = 1e-10  # two double-precision evaluations of the same formula
 
-# DESIGN.md §3: Henderson's C_D with gamma = 1.4, six significant digits
-DESIGN_VALUES = [
+# doc/model-readings.md §8: Henderson's C_D with gamma = 1.4, six significant digits
+HENDERSON_CHECK_VALUES = [
     (1.0, 0.1, 20.4921),
     (100.0, 0.5, 1.08937),
     (1000.0, 0.8, 0.583900),
@@ -63,8 +63,8 @@ def _close(a: float, b: float, rel: float = REL, abs_: float = 0.0) -> bool:
 # --------------------------------------------------------------------------- #
 
 
-@pytest.mark.parametrize(("re", "mach", "expected"), DESIGN_VALUES)
-def test_reference_design_values(re: float, mach: float, expected: float) -> None:
+@pytest.mark.parametrize(("re", "mach", "expected"), HENDERSON_CHECK_VALUES)
+def test_reference_check_values(re: float, mach: float, expected: float) -> None:
     assert float(f"{corr.henderson_cd(re, mach):.6g}") == pytest.approx(expected, rel=1e-12)
 
 
@@ -113,10 +113,10 @@ def test_henderson_grid(values: dict[str, Any]) -> None:
     assert not bad, bad[:5]
 
 
-def test_henderson_design_values_cpp(values: dict[str, Any]) -> None:
+def test_henderson_check_values_cpp(values: dict[str, Any]) -> None:
     table = {(r["Re"], r["M"]): r["Cd"] for r in values["henderson"]
              if r["gamma"] == 1.4 and r["TpByT"] == 1}
-    for re, mach, expected in DESIGN_VALUES:
+    for re, mach, expected in HENDERSON_CHECK_VALUES:
         if (re, mach) in table:
             assert float(f"{table[(re, mach)]:.6g}") == expected
 

@@ -1,8 +1,8 @@
-"""The reboundStatistics utility and dustyfoam.rebound (issue 4, sections 3-4).
+"""The reboundStatistics utility and dustyfoam.rebound (Figs. 4-7).
 
 Each test runs the tutorial ``tutorials/reboundStatistics`` on a clean copy with
 few trials. The sphere rows are checked against a closed form of eqs. (1)-(5)
-written here from the paper and DESIGN.md section 3 (not from the C++ code).
+written here from the paper and doc/model-readings.md (not from the C++ code).
 """
 
 from __future__ import annotations
@@ -63,7 +63,7 @@ def sphere_closed_form(speed: float, alpha1_deg: float, A: float = 0.1, n: float
     """(u+, v+)/|V-| of a non-rotating sphere: eqs. (1)-(5) by hand.
 
     Contact point below the centre: V_c = V_p, |v_c|/|V_c| = sin(alpha1);
-    a_n of DESIGN.md; C_f = exp(r_c.V_p/(|r_c||V_p|)) = exp(sin alpha1);
+    a_n of doc/model-readings.md sect. 1; C_f = exp(r_c.V_p/(|r_c||V_p|)) = exp(sin alpha1);
     dv = (1 + a_n) v-; the tangential velocity change of the contact point is
     7/2 that of the centre (J = 2/5 m r^2), so eq. (5) gives
     du = -lambda (u- + 7/4 du), lambda = C_f dv/|V_c|.

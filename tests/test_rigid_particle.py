@@ -1,4 +1,4 @@
-"""librigidParticle (shapes and the multi-contact rebound, issue 4 sections 1-2).
+"""librigidParticle (shapes and the multi-contact rebound).
 
 Runs ``Test-rigidParticle`` (tests/unit/Test-rigidParticle): its checks compare
 the library with independent references (hand-derived and quadrature mass

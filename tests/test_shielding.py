@@ -6,7 +6,7 @@ energy the wall takes near the stagnation point (theta <= 30 deg); see
 dustyfoam.particles.energy_loss_per_incoming.
 
 The paper finds shielding at alpha_p = 1e-3 and none at 1e-4. With
-DESIGN.md's reading of a_n, near-normal impacts at ~580 m/s keep ~1 % of the
+the reading of a_n of doc/model-readings.md sect. 1, near-normal impacts at ~580 m/s keep ~1 % of the
 normal velocity: the rebounded particles crawl away at ~5 m/s and the layer
 in front of the stagnation point is 12-20 times denser than the free stream,
 so collisions matter at 1e-4 too (measured: 0.86 -> 0.55). That disagreement

@@ -1,4 +1,4 @@
-"""Stress tests under extreme but legal input (issue 7 section 1).
+"""Stress tests under extreme but legal input.
 
 Each case asserts physical invariants, not only that it ran:
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Cost added by the DSMC collisions per parcel-step (issue 5, section 4).
+"""Cost added by the DSMC collisions per parcel-step.
 
 The homogeneous-cooling box (tutorials/validation/homogeneousCooling) with
 ``parcelsPerCell`` K parcels in each of n x n cells of 1 mm (2D, 1 mm

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Rebound throughput and statistical error of reboundStatistics (issue 4, section 6).
+"""Rebound throughput and statistical error of reboundStatistics.
 
 1. Throughput: the paper's validation mixture (four shapes in equal parts, b/a
    and c/b ~ N(0.8, 0.04) in [0.5, 1]) at |V_p^-| = 100 m/s and the impact

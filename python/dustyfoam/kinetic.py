@@ -1,4 +1,4 @@
-"""Kinetic-theory references for the collisional particle gas (§5, issue 5).
+"""Kinetic-theory references for the collisional particle gas (paper §5).
 
 Hand-derived results for a dilute gas of identical rough inelastic hard
 spheres, used to verify the binary collision kernel

@@ -39,7 +39,7 @@ SUMMARY_COLUMNS: tuple[str, ...] = (
     "alpha1_deg", "shape", "speed_m_s", "N", "mean_V", "mean_v", "mean_u",
     "mode_V", "mode_v", "mode_u", "mean_contacts",
 )
-"""The columns ``summary.csv`` must have (issue 4, section 3)."""
+"""The columns ``summary.csv`` must have (the rebound statistics of Figs. 4-7)."""
 
 FloatArray = npt.NDArray[np.float64]
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""The paper's section 3 statements under several readings of a_n (issue 4, section 4).
+"""The paper's section 3 statements under several readings of a_n.
 
 Runs reboundStatistics of this case on temporary copies, once per reading
-(impact speed, a_n exponent n of DESIGN.md section 3, a constant a_n, friction),
+(impact speed, a_n exponent n of doc/model-readings.md sect. 1, a constant a_n, friction),
 and prints one Markdown table row per reading: the modes of F(alpha2) of the
 non-spherical mixture per angle (1 = unimodal), the prisms' most probable
 normal rebound velocity over the sphere's at 90 deg, the prisms' fraction of
@@ -27,12 +27,12 @@ CASE = Path(__file__).resolve().parent
 
 # (label, {entry: value}) of each reading; entries of system/reboundStatisticsDict
 READINGS: list[tuple[str, dict[str, str]]] = [
-    ("n = 0.61 (DESIGN), 50 m/s", {"speed": "50"}),
-    ("n = 0.61 (DESIGN), 100 m/s", {"speed": "100"}),
-    ("n = 0.61 (DESIGN), 200 m/s", {"speed": "200"}),
-    ("n = 0.61 (DESIGN), 250 m/s", {"speed": "250"}),
-    ("n = 0.61 (DESIGN), 300 m/s", {"speed": "300"}),
-    ("n = 0.61 (DESIGN), 600 m/s", {"speed": "600"}),
+    ("n = 0.61 (default), 50 m/s", {"speed": "50"}),
+    ("n = 0.61 (default), 100 m/s", {"speed": "100"}),
+    ("n = 0.61 (default), 200 m/s", {"speed": "200"}),
+    ("n = 0.61 (default), 250 m/s", {"speed": "250"}),
+    ("n = 0.61 (default), 300 m/s", {"speed": "300"}),
+    ("n = 0.61 (default), 600 m/s", {"speed": "600"}),
     ("n = -0.61 (literal OCR), 100 m/s", {"speed": "100", "rebound/n": "-0.61"}),
     ("n = -0.61 (literal OCR), 600 m/s", {"speed": "600", "rebound/n": "-0.61"}),
     ("a_n = 0.5 constant, 100 m/s", {"speed": "100", "rebound/normalRestitution": "constant", "rebound/an": "0.5"}),

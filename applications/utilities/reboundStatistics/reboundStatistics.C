@@ -23,7 +23,7 @@ Description
     |V_p^-| and angular velocity Omega_p^-, through the multi-contact model
     Foam::NonSphericalRebound.
 
-    Impact frame (DESIGN.md section 3, Fig. 6): Y the wall normal (into the
+    Impact frame (doc/model-readings.md sect. 6, Fig. 6): Y the wall normal (into the
     gas), X the incident velocity's forward tangential direction (for
     alpha1 = 90 deg the fixed X axis), Z = X x Y;
     V_p^- = |V_p^-| (cos alpha1, -sin alpha1, 0).  Rebound angles:
@@ -44,7 +44,7 @@ Description
     - indicatrix2D_<alpha1>.csv: shape,alpha2_deg,F with
       F_i = sum_j N_ij/(N dalpha2) on the 1 deg grid (bin centres, rad^-1).
     - indicatrix3D_<alpha1>.csv: shape,alpha2_deg,beta2_deg,I with
-      I_ij = N_ij/(N dalpha2 dbeta2 cos beta2_j) (DESIGN.md reading of the
+      I_ij = N_ij/(N dalpha2 dbeta2 cos beta2_j) (doc/model-readings.md sect. 6, reading of the
       cosine's index).
     Mixture rows combine the shapes' results with the population's
     fractions (the same as drawing the shape per trial, with N trials per

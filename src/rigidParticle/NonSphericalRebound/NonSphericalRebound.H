@@ -16,7 +16,7 @@ Description
     wall with the three-dimensional hard-particle model of Tsirkunov,
     Romanyuk & Panfilov ("Modeling and simulation of dusty gas flow in
     aerodynamics", ICAS), section 2, eqs. (1)-(5), with the readings of
-    dustyFoam's DESIGN.md section 3.  Free of the mesh: the cloud's
+    doc/model-readings.md sects. 1-6.  Free of the mesh: the cloud's
     wall-interaction model nonSphericalRebound, the reboundStatistics
     utility and the unit tests call this same code.
 
@@ -43,10 +43,10 @@ Description
     (the impulse works against the mean contact-point velocity).  A contact
     that still fails is reported (reboundResult::converged), never hidden.
 
-    Coefficient laws (dictionary entries, defaults as in DESIGN.md):
+    Coefficient laws (dictionary entries, defaults as in doc/model-readings.md):
       - normalRestitution lashkov:
             a_n = 1 - [1 - exp(-A |V_c^-|^n)] |v_c^-|/|V_c^-|
-        A = 0.1, n = 0.61, speeds in m/s (DESIGN.md reading: tends to 1 at
+        A = 0.1, n = 0.61, speeds in m/s (doc/model-readings.md sect. 1: tends to 1 at
         low speed and to 1 - sin(alpha) at high speed, 0.19 at 100 m/s
         normal impact).  The OCR'd text's literal exponent is n = -0.61.
         normalRestitution constant: a_n = 'an'.
@@ -55,7 +55,7 @@ Description
         friction constant: C_f = 'Cf';  friction none: no tangential
         impulse (dv_p along n only).
 
-    Several contacts per rebound (DESIGN.md section 3): after each impulse
+    Several contacts per rebound (doc/model-readings.md sect. 5): after each impulse
     the body moves and turns freely (no gravity, no gas forces during the
     rebound) until another point of it reaches the wall while approaching
     it; then the contact model is applied again.  The rebound ends when the

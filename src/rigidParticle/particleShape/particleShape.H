@@ -16,7 +16,7 @@ Description
     Fig. 2 of Tsirkunov, Romanyuk & Panfilov ("Modeling and simulation of
     dusty gas flow in aerodynamics", ICAS): sphere, ellipsoid, rectangular
     parallelepiped ("prism") and parallelepiped with cut vertices
-    ("cutPrism"), as read in dustyFoam's DESIGN.md section 3.
+    ("cutPrism"), as read in doc/model-readings.md sect. 4.
 
     Body frame: origin at the centre of mass, axes xi, eta, zeta (x, y, z)
     along the principal axes of inertia; half-axes a >= b >= c > 0 along
@@ -41,7 +41,7 @@ Description
                    (the prism minus 8 corner tetrahedra, whose second
                    moments are V_t/20 [sum_i v_i v_i + (sum_i v_i)^2]).
 
-    Contact point (DESIGN.md section 3): for a flat wall with unit normal n
+    Contact point (doc/model-readings.md sect. 3): for a flat wall with unit normal n
     (body frame, pointing from the wall into the gas) the point of the body
     lowest along n, i.e. the support point in direction -n.  Where an edge
     or a face of a prism or cutPrism is lowest (to within a relative

@@ -12,7 +12,7 @@ Class
     Foam::particleShapePopulation
 
 Description
-    A population of particle shapes to draw from (DESIGN.md section 3,
+    A population of particle shapes to draw from (doc/model-readings.md sect. 4,
     paper section 2 "validation mixture"): one shape or a mixture of the
     shapes of Foam::particleShape in given fractions, with the half-axis a
     fixed and the axis ratios b/a and c/b either fixed or independent

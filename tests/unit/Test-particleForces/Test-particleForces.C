@@ -14,8 +14,8 @@ Application
 Description
     Unit test of libparticleForces (drag, lift and torque models).
 
-    Without options: self-checks against values fixed by the design notes
-    (DESIGN.md section 3), exit code 1 on any failure:
+    Without options: self-checks against the values of
+    doc/model-readings.md sect. 8, exit code 1 on any failure:
     - henderson C_D at the six check values (six significant digits);
     - continuity of henderson C_D in M at M = 1 and 1.75;
     - henderson C_D Re finite and continuous as the slip vanishes;
@@ -102,7 +102,7 @@ static scalar round6(const scalar x)
 
 static void selfChecks()
 {
-    Info<< "Henderson check values (DESIGN.md section 3)" << nl;
+    Info<< "Henderson check values (doc/model-readings.md sect. 8)" << nl;
 
     autoPtr<dragModel> hend(dragModel::New(makeDict("type henderson;")));
 

@@ -21,12 +21,12 @@ Description
     - Support/contact points: brute force over the vertices (prism,
       cutPrism, built here from the definition) and over a surface grid
       (ellipsoid); centres of touching edges and faces.
-    - Rebound (issue 4 section 2): a_n = 1 and no tangential impulse
+    - Rebound (the multi-contact kernel): a_n = 1 and no tangential impulse
       conserve the kinetic energy to 1e-12 and the tangential momentum;
       no rebound leaves the body inside the wall or approaching it; a
       frictionless sphere gains no spin; the general multi-contact code on
       a sphere equals the closed form; the default model never gains
-      energy; the a_n law's values of DESIGN.md section 3.
+      energy; the a_n law's values of doc/model-readings.md sect. 1.
     - Bad dictionary entries stop with a FatalIOError naming the entry.
     - The random orientation is uniform (mean rotation matrix ~ 0) and the
       quaternion convention is q.R() & x == q.transform(x).
@@ -415,7 +415,7 @@ static void checkRestitutionLaw()
         close(an90, Foam::exp(-0.1*Foam::pow(100.0, 0.61)), 1e-14)
      && mag(an90 - 0.19) < 0.005 && mag(an30 - 0.60) < 0.005,
         "a_n(100 m/s) = " + str(an90) + " at 90 deg, " + str(an30)
-      + " at 30 deg (DESIGN: 0.19, 0.60)"
+      + " at 30 deg (expected: 0.19, 0.60)"
     );
     check
     (

@@ -13,7 +13,7 @@ Application
 
 Description
     Stress test of the mesh-free kernels under extreme but legal input
-    (issue 7 section 1); exit code 1 on any violated invariant.
+    (stress tests under extreme but legal input); exit code 1 on any violated invariant.
 
     Rebound (Foam::NonSphericalRebound, default coefficients): every shape,
     impact speeds 1 to 3000 m/s, impact angles from grazing (alpha1 = 1e-4

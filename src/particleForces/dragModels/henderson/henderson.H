@@ -56,7 +56,7 @@ Description
     - The supersonic branch is written as a weighted mean with weight
       \f$ \sqrt{Re}/(\sqrt{Re} + 1.86\sqrt{M}) \f$, finite at Re = 0.
 
-    Check values with gamma = 1.4, Tp/T = 1 (DESIGN.md section 3), all
+    Check values with gamma = 1.4, Tp/T = 1 (doc/model-readings.md sect. 8), all
     reproduced to six digits: (Re, M) = (1, 0.1): 20.4921; (100, 0.5):
     1.08937; (1000, 0.8): 0.583900; (100, 2): 1.45026; (10, 3): 1.83403;
     (50, 1.75): 1.63752.
