@@ -307,3 +307,16 @@ def test_endless_ratio_sampler_is_refused(case_copy: Callable[[str], Path]) -> N
     proc = subprocess.run(["reboundStatistics", "-nTrials", "100"], cwd=rb, env=env, capture_output=True,
                           text=True, timeout=120)
     assert proc.returncode != 0 and "ratioStandardDeviation" in proc.stdout + proc.stderr
+
+
+def test_parallel_script_says_what_failed(case: Path) -> None:
+    """A decomposition that does not multiply to the number of domains: decomposePar's message shown."""
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        "numberOfSubdomains 3;\nmethod simple;\ncoeffs { n (2 1 1); }\n"
+    )
+    env = dict(os.environ, PWD=str(case))
+    proc = subprocess.run(["./Allrun-parallel", "-no-pictures"], cwd=case, env=env, capture_output=True,
+                          text=True, timeout=600)
+    assert proc.returncode != 0
+    assert "log.decomposePar" in proc.stderr and "FATAL" in proc.stderr, proc.stderr[-3000:]
