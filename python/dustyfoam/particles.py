@@ -306,9 +306,38 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     )
     theta, flux = energy_loss_per_incoming(case, patch)
     result["dE_over_E_incoming"] = flux.tolist()
+    result["dE_over_E_incoming_theta_le_30"] = _incoming_up_to(bins, flux, 30.0)
+    result["warnings"] = _count_warnings(case)
+    try:
+        from dataclasses import asdict
+
+        from dustyfoam.pictures import scenario
+
+        result["scenario"] = asdict(scenario(case))
+    except Exception as err:  # noqa: BLE001 - the summary is written without it
+        result["scenario"] = f"unavailable ({err.__class__.__name__}: {err})"
     out = case / "postProcessing" / "particleSummary.json"
     out.write_text(json.dumps(result, indent=2) + "\n")
     return result
+
+
+def _incoming_up_to(bins: WallBins, ratio: NDArray[np.float64], theta_max: float) -> float:
+    """The fraction of the incoming energy the wall takes over theta <= theta_max
+    (the bins' fractions weighted by their projected strips)."""
+    half = 0.5 * (bins.theta_deg[1] - bins.theta_deg[0]) if bins.theta_deg.size > 1 else 0.0
+    ok = bins.theta_deg <= theta_max
+    t0 = np.radians(np.minimum(bins.theta_deg[ok] - half, 90.0))
+    t1 = np.radians(np.minimum(bins.theta_deg[ok] + half, 90.0))
+    strip = np.abs(np.sin(t1) - np.sin(t0))
+    return float((ratio[ok] * strip).sum() / strip.sum()) if strip.sum() > 0 else 0.0
+
+
+def _count_warnings(case: Path) -> int:
+    """Warnings of the solver's logs (serial or parallel run)."""
+    n = 0
+    for log in case.glob("log.dustyParcelFoam*"):
+        n += log.read_text(errors="replace").count("FOAM Warning")
+    return n
 
 
 def energy_loss_per_incoming(case: Path, patch: str = "cylinder") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
