@@ -320,3 +320,26 @@ def test_parallel_script_says_what_failed(case: Path) -> None:
                           text=True, timeout=600)
     assert proc.returncode != 0
     assert "log.decomposePar" in proc.stderr and "FATAL" in proc.stderr, proc.stderr[-3000:]
+
+
+def test_paraview_shows_gas_and_parcels_in_one_reader(finished: Path) -> None:
+    """particles/case.foam with the reader's defaults: the frozen gas and the parcels at each time."""
+    import pyvista as pv
+
+    reader = pv.OpenFOAMReader(str(finished / "case.foam"))
+    later = [t for t in reader.time_values if t > 0]
+    assert len(later) >= 2
+    for t in later:
+        reader.set_active_time_value(t)
+        mesh = reader.read()
+        cells = mesh["internalMesh"].cell_data
+        for name in ("U", "p", "T", "Ma"):
+            assert name in cells, (t, name, list(cells.keys()))
+        assert float(np.max(cells["Ma"])) > 3.0
+    # the gas is linked, not copied, into the written times
+    assert (finished / later_name(finished) / "U").is_symlink()
+    assert mesh["lagrangian"]["cloud"].n_points > 0
+
+
+def later_name(case: Path) -> str:
+    return [t for t in P.time_dirs(case) if float(t) > 0][-1]

@@ -17,7 +17,8 @@ Commands (``python -m dustyfoam.particles <command> ...``):
 ``summary <case>``
     Read ``postProcessing/wallStatistics/<latest>/<patch>.csv`` and the
     cloud's counters (``postProcessing/cloud/<time>.json``, written by the
-    solver) and write ``postProcessing/particleSummary.json``.
+    solver) and write ``postProcessing/particleSummary.json``; link the
+    frozen gas fields of ``0/`` into every written time (for ParaView).
 """
 
 from __future__ import annotations
@@ -36,7 +37,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-GAS_FIELDS = ("U", "p", "T", "rho")
+GAS_FIELDS = ("U", "p", "T", "rho", "Ma")
+"""The gas fields imported into ``0/`` (U, p, T required; rho, Ma when the gas has them)."""
 GAS_CONSTANT_FILES = ("caseParameters", "derivedParameters", "thermophysicalProperties")
 
 
@@ -287,8 +289,29 @@ def read_counters_json(case: Path, time: str | None = None) -> dict[str, float]:
     return json.loads(f.read_text())
 
 
+def link_gas_fields(case: Path) -> int:
+    """Symbolic links ``<time>/{U,p,T,rho,Ma} -> ../0/...`` in every written time.
+
+    ParaView's OpenFOAM reader skips the 0 directory by default, where the
+    frozen gas is; the links show it with the parcels at every time without
+    a copy (a few bytes per time). Returns the number of links made.
+    """
+    made = 0
+    for t in time_dirs(case):
+        if float(t) <= 0:
+            continue
+        for f in GAS_FIELDS:
+            src = case / "0" / f
+            dst = case / t / f
+            if src.is_file() and not dst.exists() and not dst.is_symlink():
+                dst.symlink_to(Path("..") / "0" / f)
+                made += 1
+    return made
+
+
 def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
-    """Counters and wall statistics of a finished particle run."""
+    """Counters and wall statistics of a finished particle run (and the gas links for ParaView)."""
+    link_gas_fields(case)
     bins = read_wall_statistics(case, patch)
     counters = read_counters(case, time_dirs(case / "postProcessing" / "wallStatistics")[-1])
     w = bins.particles
