@@ -196,7 +196,8 @@ Foam::functionObjects::solutionChange::solutionChange
     progressInterval_(1),
     nStartUp_(0),
     firstIteration_(-1),
-    lastProgress_(-1)
+    lastProgress_(-1),
+    stopped_(false)
 {
     if (read(dict))
     {
@@ -316,6 +317,11 @@ void Foam::functionObjects::solutionChange::progressLine
 
 bool Foam::functionObjects::solutionChange::execute()
 {
+    if (stopped_)
+    {
+        return true;    // the final execution triggered by the stop itself
+    }
+
     const label iteration = time_.timeIndex();
 
     // The change of each field, and how far it has still to fall
@@ -419,6 +425,7 @@ bool Foam::functionObjects::solutionChange::execute()
             << " tolerance over " << window_ << " iterations" << nl
             << "    Stopping calculation" << nl << endl;
 
+        stopped_ = true;
         Time& runTime = const_cast<Time&>(time_);
         runTime.writeAndEnd();
         runTime.run();   // end() of the function objects

@@ -157,6 +157,9 @@ class solutionChange
         //- Iteration of the last progress line
         label lastProgress_;
 
+        //- Whether this function object has ended the run
+        bool stopped_;
+
 
     // Private Member Functions
 
