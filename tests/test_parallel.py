@@ -317,3 +317,8 @@ def test_cloud_block_on_more_ranks(case_copy: Callable[[str], Path], n: int, spl
     ta, tb = parcel_table(ref, last), parcel_table(case, last)
     assert ta.shape == tb.shape and ta.shape[0] > 0
     np.testing.assert_allclose(ta, tb, rtol=1e-12, atol=1e-300)
+    # the parcel history follows the same parcels (their candidate ids) on any ranks
+    ha = np.loadtxt(ref / "postProcessing" / "parcelHistory.csv", delimiter=",", skiprows=1)
+    hb = np.loadtxt(case / "postProcessing" / "parcelHistory.csv", delimiter=",", skiprows=1)
+    assert ha.shape == hb.shape and ha.shape[0] > 10
+    np.testing.assert_allclose(ha, hb, rtol=1e-10, atol=1e-300)

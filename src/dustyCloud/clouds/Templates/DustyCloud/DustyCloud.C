@@ -19,6 +19,7 @@ License
 #include "emptyPolyPatch.H"
 #include "csvFile.H"
 #include "OStringStream.H"
+#include "SortableList.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -530,17 +531,28 @@ void Foam::DustyCloud<ParcelType>::writeHistory() const
         )
     );
     OFstream& os = osPtr();
+
+    // By parcel (candidate) id: the same rows in the same order on any ranks
+    DynamicList<FixedList<scalar, 11>> allRows;
     for (const auto& procRows : all)
     {
-        for (const auto& r : procRows)
+        allRows.append(procRows);
+    }
+    SortableList<scalar> ids(allRows.size());
+    forAll(allRows, i)
+    {
+        ids[i] = allRows[i][0];
+    }
+    ids.sort();
+    for (const label k : ids.indices())
+    {
+        const FixedList<scalar, 11>& r = allRows[k];
+        os  << label(r[0]);
+        for (label i = 1; i < 11; ++i)
         {
-            os  << label(r[0]);
-            for (label i = 1; i < 11; ++i)
-            {
-                os  << ',' << r[i];
-            }
-            os  << nl;
+            os  << ',' << r[i];
         }
+        os  << nl;
     }
 }
 

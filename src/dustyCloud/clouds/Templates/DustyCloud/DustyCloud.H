@@ -156,7 +156,8 @@ private:
         //- Rate of lost-parcel warnings
         label nLostWarnings_;
 
-        //- Parcels whose history is written (origProc 0, origId below)
+        //- Parcels whose history is written: the first injection candidates
+        //  (origProc 0, origId = the candidate index, on any number of ranks)
         label nHistoryParcels_;
 
 

@@ -279,14 +279,18 @@ void Foam::CloudBlockInjection<CloudType>::addCandidate
     const vector U = gasVelocity_ ? cloud.gas().cellState(celli).U : U0_;
     const particleShape shape(type, halfAxes, shapes_.cut());
 
-    cloud.addParcel
+    typename CloudType::parcelType* p = new typename CloudType::parcelType
     (
-        new typename CloudType::parcelType
-        (
-            cloud.mesh(), x, celli, U, omega0_, q, halfAxes, density_,
-            shape.volumeEquivalentRadius(), nParticle_, type
-        )
+        cloud.mesh(), x, celli, U, omega0_, q, halfAxes, density_,
+        shape.volumeEquivalentRadius(), nParticle_, type
     );
+
+    // The parcel's identity is its candidate: the same on any number of
+    // ranks (parcel histories, comparisons of decompositions)
+    p->origProc() = 0;
+    p->origId() = i;
+
+    cloud.addParcel(p);
 }
 
 
