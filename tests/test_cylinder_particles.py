@@ -40,7 +40,8 @@ def lashkov_an(speed: float, sin_alpha: float, A: float = 0.1, n: float = 0.61) 
 
 
 def sphere_energy_loss(speed: float, alpha_deg: float) -> float:
-    """Delta E / E_in of a non-spinning sphere, eqs. (1)-(5) solved by hand.
+    """Delta E / E_in of a non-spinning sphere, eqs. (1)-(5) solved by hand
+    (doc/derivations.md sect. 1).
 
     Contact point r_c = -R n: V_c = V, C_f = exp(r_c.V/|r_c||V|) = exp(sin a).
     The tangential slip changes by 7/2 of the centre's tangential change, so

@@ -45,7 +45,7 @@ Description
       F_i = sum_j N_ij/(N dalpha2) on the 1 deg grid (bin centres, rad^-1).
     - indicatrix3D_<alpha1>.csv: shape,alpha2_deg,beta2_deg,I with
       I_ij = N_ij/(N dalpha2 dbeta2 cos beta2_j) (doc/model-readings.md sect. 6, reading of the
-      cosine's index).
+      cosine's index; doc/derivations.md sect. 6).
     Mixture rows combine the shapes' results with the population's
     fractions (the same as drawing the shape per trial, with N trials per
     shape), so every shape has its own N rebounds per angle.

@@ -58,7 +58,8 @@ Description
         \frac{1}{m_t} = \frac{1}{m^*} + \frac{r_i^2}{I_i} + \frac{r_j^2}{I_j}
     \f]
 
-    and eq. (15) gives the impulse in closed form,
+    and eq. (15) gives the impulse in closed form (doc/derivations.md
+    sect. 4),
 
     \f[
         \vec{P} = -(1 + a_{pn}) m^* \vec{U}^-_{ij(n)}

@@ -278,7 +278,8 @@ public:
             ) const;
 
             //- Closed-form rebound of a sphere of the given radius,
-            //  eqs. (1)-(5) solved by hand (always one contact:
+            //  eqs. (1)-(5) solved by hand (doc/derivations.md sect. 1;
+            //  always one contact:
             //  K = diag(1, 7/2, 7/2) in the wall frame):
             //      dv_p = -(1 + a_n) v_c^-,  lambda = C_f dv_p/|V_c^-|,
             //      du_p,t = -lambda V_c,t^-/(1 + 7/4 lambda),

@@ -39,7 +39,8 @@ Description
                    J_xi = m (b^2 + c^2) [8/3 - k^3(20 - 10k + 2k^2)/15]
                           / [8 (1 - k^3/6)],   k = cut
                    (the prism minus 8 corner tetrahedra, whose second
-                   moments are V_t/20 [sum_i v_i v_i + (sum_i v_i)^2]).
+                   moments are V_t/20 [sum_i v_i v_i + (sum_i v_i)^2];
+                   doc/derivations.md sect. 5).
 
     Contact point (doc/model-readings.md sect. 3): for a flat wall with unit normal n
     (body frame, pointing from the wall into the gas) the point of the body
