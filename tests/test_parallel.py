@@ -322,3 +322,43 @@ def test_cloud_block_on_more_ranks(case_copy: Callable[[str], Path], n: int, spl
     hb = np.loadtxt(case / "postProcessing" / "parcelHistory.csv", delimiter=",", skiprows=1)
     assert ha.shape == hb.shape and ha.shape[0] > 10
     np.testing.assert_allclose(ha, hb, rtol=1e-10, atol=1e-300)
+
+
+def _positions(case: Path, time_name: str) -> np.ndarray:
+    """Cartesian positions of the reconstructed parcels (ASCII positions file), sorted."""
+    import re
+
+    text = (case / time_name / "lagrangian" / "cloud" / "positions").read_text()
+    rows = re.findall(r"\(\s*([-0-9.eE+]+)\s+([-0-9.eE+]+)\s+([-0-9.eE+]+)\s*\)\s+-?\d+", text)
+    a = np.array(rows, dtype=float)
+    return a[np.lexsort(a.T[::-1])]
+
+
+@pytest.mark.slow
+def test_parcels_orbiting_a_corner_of_four_ranks(case_copy: Callable[[str], Path]) -> None:
+    """Collision-free periodic box on (2 2 1): every parcel crosses processor and cyclic
+    patches many times (7 box lengths, around the corner all 4 ranks share) and keeps
+    every property; the parcels equal the serial run's."""
+    ref = case_copy("validation/homogeneousCooling")
+    set_entries(ref, "constant/caseParameters", endTime="3e-3", nParcels="2000")
+    props = ref / "constant" / "cloudProperties"
+    props.write_text(props.read_text().replace("collisionModel  dsmc;", "collisionModel  none;"))
+    ctrl = ref / "system" / "controlDict"
+    ctrl.write_text(ctrl.read_text().replace("writeFormat     binary;", "writeFormat     ascii;"))
+    shutil.copytree(ref / "0.orig", ref / "0", dirs_exist_ok=True)
+    run(["blockMesh"], cwd=ref, log="blockMesh")
+    run(["python", "-m", "dustyfoam", "cooling", "parameters", "."], cwd=ref, log="parameters")
+    case = ref.parent / "ranks4"
+    shutil.copytree(ref, case)
+    run(["dustyParcelFoam"], cwd=ref, log="dustyParcelFoam")  # no cooling: no verdict here
+    decompose_dict(case, 4, "simple", (2, 2, 1))
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    run_parallel(case, 4, "dustyParcelFoam")
+    run(["reconstructPar", "-latestTime"], cwd=case, log="reconstructPar")
+    last = [t for t in P.time_dirs(ref) if float(t) > 0][-1]
+    ta, tb = parcel_table(ref, last), parcel_table(case, last)
+    assert ta.shape == tb.shape == (2000, ta.shape[1])
+    np.testing.assert_allclose(ta, tb, rtol=1e-12, atol=1e-300)
+    xa, xb = _positions(ref, last), _positions(case, last)
+    assert xa.shape == xb.shape == (2000, 3)
+    np.testing.assert_allclose(xa, xb, rtol=0, atol=1e-9 * 4e-3)

@@ -331,6 +331,9 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     result["dE_over_E_incoming"] = flux.tolist()
     result["dE_over_E_incoming_theta_le_30"] = _incoming_up_to(bins, flux, 30.0)
     result["warnings"] = _count_warnings(case)
+    from dustyfoam import __version__
+
+    result["version"] = __version__
     try:
         from dataclasses import asdict
 
