@@ -8,6 +8,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
     python benchmarks/gas/bench_gas.py wall [-level coarse] [-first-cell 0.1 ...]
     python benchmarks/gas/bench_gas.py lts-vs-global [-level coarse] [-first-cell 0.05] [-max-minutes 15]
     python benchmarks/gas/bench_gas.py sequence [-levels coarse medium] [-np 2] [-reuse]
+    python benchmarks/gas/bench_gas.py grid-study [-levels xcoarse coarse medium] [-o FILE]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
 ``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
@@ -35,6 +36,10 @@ clone), or with ``-reuse`` reading the converged entries of the project cache
 (build/test-cache). Per level: cells, start, iterations, CPU and wall time of
 the solver, and the answer.
 
+``grid-study`` is ``python -m dustyfoam.gas grid-study`` on what the project
+cache already holds, serial or parallel entries alike (it runs nothing):
+gridStudy.json and the Markdown table of the gas README.
+
 Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
 """
 
@@ -55,7 +60,7 @@ from pathlib import Path
 
 from dustyfoam import gascase
 from dustyfoam.foamrun import PROJECT_DIR, check_environment, copy_case
-from dustyfoam.gas import GasSummary, solver_log, summarize
+from dustyfoam.gas import GasSummary, grid_study, grid_table, solver_log, summarize
 
 TUTORIAL = PROJECT_DIR / "tutorials" / "cylinderM3" / "gas"
 OUT = PROJECT_DIR / "build" / "bench" / "gas"
@@ -381,6 +386,19 @@ def sequence_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def cached_grid_study(levels: list[str], out: Path) -> dict:
+    """Grid study of converged cache entries of either flavour (nothing is run)."""
+    summaries = []
+    for level in levels:
+        case = gascase.cached_case(level, False) or gascase.cached_case(level, True)
+        if case is None:
+            sys.exit(f"level {level}: no converged entry in {gascase.CACHE_DIR}")
+        summaries.append(json.loads((case / "postProcessing" / "gasSummary.json").read_text()))
+    study = grid_study(summaries)
+    out.write_text(json.dumps(study, indent=2) + "\n")
+    return study
+
+
 # ----------------------------------------------------------------------------
 
 
@@ -416,6 +434,9 @@ def main() -> None:
     p.add_argument("-levels", nargs="+", default=["coarse", "medium"])
     p.add_argument("-np", type=int, default=2)
     p.add_argument("-reuse", action="store_true", help="read the project cache instead of a fresh one")
+    p = sub.add_parser("grid-study")
+    p.add_argument("-levels", nargs=3, default=["xcoarse", "coarse", "medium"])
+    p.add_argument("-o", dest="output", default=str(TUTORIAL / "gridStudy.json"))
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -436,6 +457,9 @@ def main() -> None:
         save("lts-vs-global", lts_vs_global(args.level, args.first_cell, args.max_minutes, args.write))
     elif args.cmd == "sequence":
         save("sequence", sequence(args.levels, args.np, args.reuse))
+    elif args.cmd == "grid-study":
+        print(grid_table(cached_grid_study(args.levels, Path(args.output))))
+        return
 
     levels, paper, lts, wall = load("levels"), load("paper-cost"), load("lts-vs-global"), load("wall")
     seq = load("sequence")
