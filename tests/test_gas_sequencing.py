@@ -170,7 +170,7 @@ def test_medium_converges(medium_case: Path) -> None:
     assert 6.1e-3 <= s["standoff_m"] <= 6.8e-3
     assert s["p_stag_Pa"] == pytest.approx(s["p_pitot_Pa"], rel=0.005)
     assert s["q_stag_W_m2"] < 0
-    log = (medium_case / "log.rhoCentralRKFoam").read_text()
+    log = (medium_case / "log.rhoCentralFoam").read_text()
     assert "steady state reached" in log
 
 
