@@ -77,12 +77,17 @@ void Foam::frozenGas::readThermo(const dictionary& cloudDict)
     const word thermo(type.get<word>("thermo"));
     const word eos(type.get<word>("equationOfState"));
 
-    if (transport != "sutherland" || thermo != "hConst" || eos != "perfectGas")
+    // Both transports give mu by Sutherland's law from As, Ts (they differ
+    // in the conductivity only, which the particles do not use)
+    const bool sutherlandMu =
+        transport == "sutherland" || transport == "constantPrSutherland";
+    if (!sutherlandMu || thermo != "hConst" || eos != "perfectGas")
     {
         FatalIOErrorInFunction(type)
-            << "the frozen gas needs transport sutherland, thermo hConst and"
-            << " equationOfState perfectGas; found " << transport << ", "
-            << thermo << ", " << eos << exit(FatalIOError);
+            << "the frozen gas needs transport sutherland or"
+            << " constantPrSutherland, thermo hConst and equationOfState"
+            << " perfectGas; found " << transport << ", " << thermo << ", "
+            << eos << exit(FatalIOError);
     }
 
     const dictionary& mix = thermoDict.subDict("mixture");
