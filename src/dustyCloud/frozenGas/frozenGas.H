@@ -22,8 +22,8 @@ Description
     solution; later restart times hold only the parcels): \c U, \c T, \c p and
     \c rho (or rho = p/(R T) when \c rho is absent). From
     constant/thermophysicalProperties of the gas case (sutherland or
-    constantPrSutherland transport, hConst thermo, perfectGas) it derives once per cell everything the
-    parcels need: the viscosity mu (Sutherland), the sound speed
+    constantPrSutherland transport, hConst thermo, perfectGas) it derives
+    once per cell everything the parcels need: the viscosity mu (Sutherland), the sound speed
     a = sqrt(gamma R T) and the gas rotation Omega = 1/2 curl U (eq. 6).
 
     Values at a parcel are taken from its cell (\c cell) or interpolated
