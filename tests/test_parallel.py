@@ -79,6 +79,18 @@ def _no_results(folder: str, names: list[str]) -> list[str]:
     return [n for n in names if is_time(n) or n.startswith(("processor", "log.")) or n == "postProcessing"]
 
 
+def box_on_ranks(ref: Path, name: str, n: int, split: tuple[int, int, int], parameters: str) -> Path:
+    """A copy of a validation box (its inputs only) prepared and decomposed on n ranks."""
+    case = ref.parent / name
+    shutil.copytree(ref, case, ignore=_no_results)
+    decompose_dict(case, n, "simple", split)
+    shutil.copytree(case / "0.orig", case / "0", dirs_exist_ok=True)
+    run(["blockMesh"], cwd=case, log="blockMesh")
+    run(["python", "-m", "dustyfoam", parameters, "parameters", "."], cwd=case, log="parameters")
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    return case
+
+
 def mpirun_env(case: Path) -> dict[str, str]:
     env = dict(os.environ, PWD=str(case))
     env["FOAM_MPIRUN_FLAGS"] = "--oversubscribe"
@@ -95,15 +107,18 @@ def run_parallel(case: Path, n: int, log: str, extra: tuple[str, ...] = ()) -> N
     assert proc.returncode == 0 and "End" in text, text[-3000:]
 
 
-@pytest.fixture
-def prepared(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> Path:
-    """The cylinder particle case with its gas imported, spheres, 1200 parcels."""
-    case = case_copy(CASE)
-    set_entries(case, "constant/cloudParameters", gasCase=f'"{coarse_gas_case}"', nParcels="1200",
+def prepare(case: Path, gas: Path) -> Path:
+    """The cylinder particle case with its gas imported: spheres and prisms, 1200 parcels."""
+    set_entries(case, "constant/cloudParameters", gasCase=f'"{gas}"', nParcels="1200",
                 shapeFractions="{ sphere 1; prism 1; }")
     set_entries(case, "system/controlDict", endTime=END, writeInterval="1e-4")
-    run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
+    run(["python", "-m", "dustyfoam.particles", "import-gas", str(gas), "."], cwd=case)
     return case
+
+
+@pytest.fixture
+def prepared(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> Path:
+    return prepare(case_copy(CASE), coarse_gas_case)
 
 
 def serial(case: Path) -> Path:
@@ -161,11 +176,7 @@ def serial_reference(tmp_path_factory: pytest.TempPathFactory, coarse_gas_case: 
     from dustyfoam.foamrun import PROJECT_DIR, copy_case
 
     case = copy_case(PROJECT_DIR / "tutorials" / CASE, tmp_path_factory.mktemp("serial") / "particles")
-    set_entries(case, "constant/cloudParameters", gasCase=f'"{coarse_gas_case}"', nParcels="1200",
-                shapeFractions="{ sphere 1; prism 1; }")
-    set_entries(case, "system/controlDict", endTime=END, writeInterval="1e-4")
-    run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
-    return serial(case)
+    return serial(prepare(case, coarse_gas_case))
 
 
 DECOMPOSITIONS = [
@@ -265,21 +276,15 @@ def test_cooling_box_on_more_ranks(case_copy: Callable[[str], Path], n: int, spl
 
     ref = case_copy("validation/homogeneousCooling")
     run(["./Allrun"], cwd=ref)
-    case = ref.parent / f"ranks{n}"
-    shutil.copytree(ref, case, ignore=_no_results)
-    decompose_dict(case, n, "simple", split)
-    shutil.copytree(case / "0.orig", case / "0")
-    run(["blockMesh"], cwd=case, log="blockMesh")
-    run(["python", "-m", "dustyfoam.cooling", "parameters", "."], cwd=case, log="parameters")
-    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    case = box_on_ranks(ref, f"ranks{n}", n, split, "cooling")
     run_parallel(case, n, "dustyParcelFoam")
     a, b = C.read_temperatures(ref), C.read_temperatures(case)
     np.testing.assert_allclose(a["t"], b["t"])
-    # statistical error of T at one instant ~ sqrt(2/(3N)); 16000 parcels
+    # statistical error of T at one instant ~ sqrt(2/(3N)), 0.9 % at 8000 parcels
     np.testing.assert_allclose(b["T_tr"], a["T_tr"], rtol=0.04)
     np.testing.assert_allclose(b["T_rot"], a["T_rot"], rtol=0.04)
-    log = (case / "log.dustyParcelFoam").read_text()
-    assert "lost" not in log.split("End")[-1] or ", lost 0" in log
+    a_c, b_c = P.read_counters(ref), P.read_counters(case)
+    assert b_c["lost"] == 0 and b_c["in_flight"] == a_c["in_flight"] == a_c["injected"] > 0
 
 
 def test_state_is_per_rank(prepared: Path) -> None:
@@ -304,13 +309,7 @@ def test_cloud_block_on_more_ranks(case_copy: Callable[[str], Path], n: int, spl
     """cloudBlock injection in the relaxation box: the serial parcels on n ranks."""
     ref = case_copy("validation/particleRelaxation")
     run(["./Allrun"], cwd=ref)
-    case = ref.parent / f"ranks{n}"
-    shutil.copytree(ref, case, ignore=_no_results)
-    decompose_dict(case, n, "simple", split)
-    shutil.copytree(case / "0.orig", case / "0")
-    run(["blockMesh"], cwd=case, log="blockMesh")
-    run(["python", "-m", "dustyfoam", "relaxation", "parameters", "."], cwd=case, log="parameters")
-    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    case = box_on_ranks(ref, f"ranks{n}", n, split, "relaxation")
     run_parallel(case, n, "dustyParcelFoam")
     run(["reconstructPar", "-latestTime"], cwd=case, log="reconstructPar")
     last = [t for t in P.time_dirs(ref) if float(t) > 0][-1]
@@ -345,14 +344,11 @@ def test_parcels_orbiting_a_corner_of_four_ranks(case_copy: Callable[[str], Path
     props.write_text(props.read_text().replace("collisionModel  dsmc;", "collisionModel  none;"))
     ctrl = ref / "system" / "controlDict"
     ctrl.write_text(ctrl.read_text().replace("writeFormat     binary;", "writeFormat     ascii;"))
+    case = box_on_ranks(ref, "ranks4", 4, (2, 2, 1), "cooling")
     shutil.copytree(ref / "0.orig", ref / "0", dirs_exist_ok=True)
     run(["blockMesh"], cwd=ref, log="blockMesh")
     run(["python", "-m", "dustyfoam", "cooling", "parameters", "."], cwd=ref, log="parameters")
-    case = ref.parent / "ranks4"
-    shutil.copytree(ref, case)
     run(["dustyParcelFoam"], cwd=ref, log="dustyParcelFoam")  # no cooling: no verdict here
-    decompose_dict(case, 4, "simple", (2, 2, 1))
-    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
     run_parallel(case, 4, "dustyParcelFoam")
     run(["reconstructPar", "-latestTime"], cwd=case, log="reconstructPar")
     last = [t for t in P.time_dirs(ref) if float(t) > 0][-1]
