@@ -244,7 +244,7 @@ def test_parallel_kill_and_continue(prepared: Path, serial_reference: Path) -> N
 
 
 @pytest.mark.slow
-def test_dsmc_prisms_on_three_and_four_ranks(prepared: Path, tmp_path: Path) -> None:
+def test_dsmc_prisms_on_three_ranks(prepared: Path, tmp_path: Path) -> None:
     """Collisions pair parcels per rank's cells: statistical agreement, nothing lost."""
     set_entries(prepared, "constant/cloudParameters", collisionModel="dsmc", volumeFraction="1e-3",
                 shapeFractions="{ prism 1; }")
