@@ -14,6 +14,21 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     check_environment()
 
 
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Tests on gas levels finer than coarse cost tens of CPU minutes each (over
+    the suite's 30-minute budget on 2 cores): they run with
+    DUSTYFOAM_TEST_FINE_GAS=1 (e.g. ``DUSTYFOAM_TEST_FINE_GAS=1 ./Alltest -m finegas``)
+    and are reported as skipped, with that reason, otherwise."""
+    import os
+
+    if os.environ.get("DUSTYFOAM_TEST_FINE_GAS") == "1":
+        return
+    skip = pytest.mark.skip(reason="finer gas level: DUSTYFOAM_TEST_FINE_GAS=1 runs it (tens of CPU minutes)")
+    for item in items:
+        if "finegas" in item.keywords:
+            item.add_marker(skip)
+
+
 @pytest.fixture
 def project_dir() -> Path:
     return PROJECT_DIR

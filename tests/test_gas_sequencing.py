@@ -162,6 +162,7 @@ def medium_case() -> Path:
 
 
 @pytest.mark.slow
+@pytest.mark.finegas
 def test_medium_converges(medium_case: Path) -> None:
     s = summary(medium_case)
     assert s["converged"], "stopped by the iteration cap, not by the steady-state criterion"
@@ -175,6 +176,7 @@ def test_medium_converges(medium_case: Path) -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.finegas
 def test_sequenced_medium_agrees_with_cold_medium(medium_case: Path) -> None:
     cold = summary(ensure_gas_case("medium", parallel=True, cold=True))
     seq = summary(medium_case)
