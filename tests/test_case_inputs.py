@@ -141,7 +141,7 @@ def test_complete_time_without_state_is_refused(finished: Path, damage: str) -> 
     else:
         text = state.read_text()
         start = text.index("wallStatistics")
-        depth, i = 0, text.index("{", start)
+        depth = 0
         for i in range(text.index("{", start), len(text)):
             depth += {"{": 1, "}": -1}.get(text[i], 0)
             if depth == 0:

@@ -329,7 +329,7 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     )
     theta, flux = energy_loss_per_incoming(case, patch)
     result["dE_over_E_incoming"] = flux.tolist()
-    result["dE_over_E_incoming_theta_le_30"] = _incoming_up_to(bins, flux, 30.0)
+    result["dE_over_E_incoming_theta_le_30"] = incoming_fraction_up_to(bins, flux, 30.0)
     result["warnings"] = _count_warnings(case)
     from dustyfoam import __version__
 
@@ -347,7 +347,7 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     return result
 
 
-def _incoming_up_to(bins: WallBins, ratio: NDArray[np.float64], theta_max: float) -> float:
+def incoming_fraction_up_to(bins: WallBins, ratio: NDArray[np.float64], theta_max: float) -> float:
     """The fraction of the incoming energy the wall takes over theta <= theta_max
     (the bins' fractions weighted by their projected strips)."""
     half = 0.5 * (bins.theta_deg[1] - bins.theta_deg[0]) if bins.theta_deg.size > 1 else 0.0

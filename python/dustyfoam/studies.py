@@ -144,15 +144,10 @@ def energy_loss(case: Path, theta_max: float = 30.0) -> tuple[float, float]:
 def energy_loss_incoming(case: Path, theta_max: float = 30.0) -> float:
     """Energy the wall takes over theta <= theta_max, as a fraction of what the
     undisturbed cloud carries through the same projected strip."""
-    from dustyfoam.particles import energy_loss_per_incoming
+    from dustyfoam.particles import energy_loss_per_incoming, incoming_fraction_up_to
 
-    theta, ratio = energy_loss_per_incoming(case)
-    b = read_wall_statistics(case)
-    ok = theta <= theta_max
-    # weight each bin by its strip: the ratio of the sums
-    t0, t1 = np.radians(theta[ok] - 0.5 * (b.theta_deg[1] - b.theta_deg[0])), np.radians(theta[ok] + 0.5 * (b.theta_deg[1] - b.theta_deg[0]))
-    strip = np.abs(np.sin(t1) - np.sin(t0))
-    return float((ratio[ok] * strip).sum() / strip.sum())
+    _, ratio = energy_loss_per_incoming(case)
+    return incoming_fraction_up_to(read_wall_statistics(case), ratio, theta_max)
 
 
 def plot_energy_loss(cases: dict[str, Path], out: Path, title: str) -> None:

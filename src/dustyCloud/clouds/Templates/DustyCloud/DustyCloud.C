@@ -446,16 +446,19 @@ void Foam::DustyCloud<ParcelType>::recordLost
 
 
 template<class ParcelType>
-void Foam::DustyCloud<ParcelType>::recordLostInjection(const point& position)
+void Foam::DustyCloud<ParcelType>::recordLostInjection
+(
+    const point& position,
+    const char* why
+)
 {
     ++nLost_;
     if (nLostWarnings_++ < 20)
     {
         WarningInFunction
-            << "new parcel at " << position
-            << " is not inside the mesh: counted as lost (with patchInflow:"
-            << " it passed the mesh within one step of deltaT "
-            << mesh_.time().deltaTValue() << " s)" << endl;
+            << "new parcel at " << position << " is not inside the mesh ("
+            << why << ", deltaT " << mesh_.time().deltaTValue()
+            << " s): counted as lost" << endl;
     }
 }
 

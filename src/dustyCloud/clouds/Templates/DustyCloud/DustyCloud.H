@@ -293,7 +293,7 @@ public:
             void recordLost(const parcelType& p, const char* why);
 
             //- A new parcel could not be located in the mesh
-            void recordLostInjection(const point& position);
+            void recordLostInjection(const point& position, const char* why);
 
             //- Add a new parcel
             void addParcel(parcelType* p);

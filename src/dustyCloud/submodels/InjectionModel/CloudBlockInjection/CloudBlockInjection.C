@@ -358,7 +358,7 @@ void Foam::CloudBlockInjection<CloudType>::inject()
     {
         for (label i = nFoundTotal; i < nParcels_; ++i)
         {
-            cloud.recordLostInjection(origin_);
+            cloud.recordLostInjection(origin_, "not located in the mesh");
         }
     }
 

@@ -72,20 +72,32 @@ Foam::PatchInflowInjection<CloudType>::PatchInflowInjection
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::PatchInflowInjection<CloudType>::checkStep() const
+void Foam::PatchInflowInjection<CloudType>::streamExtent
+(
+    scalar& sMin,
+    scalar& sMax
+) const
 {
-    const fvMesh& mesh = this->owner().mesh();
-    const Time& runTime = mesh.time();
-
-    const boundBox bb(mesh.points(), true);
+    const boundBox bb(this->owner().mesh().points(), true);
     const vector e(normalised(streamVelocity_));
-    scalar sMin = GREAT, sMax = -GREAT;
+    sMin = GREAT;
+    sMax = -GREAT;
     const tmp<pointField> corners(bb.points());
     for (const point& c : corners())
     {
         sMin = min(sMin, c & e);
         sMax = max(sMax, c & e);
     }
+}
+
+
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::checkStep() const
+{
+    const Time& runTime = this->owner().mesh().time();
+
+    scalar sMin, sMax;
+    streamExtent(sMin, sMax);
 
     // A step longer than a fraction of the mesh carries candidates over
     // the mesh (or its holes) between two looks: they would be lost
@@ -176,15 +188,9 @@ void Foam::PatchInflowInjection<CloudType>::inject()
     const clockTime clock;
 
     // Global bounds: along the stream direction, where the mesh starts/ends
-    const boundBox globalBb(mesh.points(), true);
     const vector e(normalised(streamVelocity_));
-    scalar sMin = GREAT, sMax = -GREAT;
-    const tmp<pointField> corners(globalBb.points());
-    for (const point& c : corners())
-    {
-        sMin = min(sMin, c & e);
-        sMax = max(sMax, c & e);
-    }
+    scalar sMin, sMax;
+    streamExtent(sMin, sMax);
 
     const scalar dt = t0 - this->SOI_;
     const vector shift(streamVelocity_*dt);
@@ -271,7 +277,11 @@ void Foam::PatchInflowInjection<CloudType>::inject()
             ++nLost_;
             if (Pstream::master())
             {
-                cloud.recordLostInjection(this->positions_[k] + shift);
+                cloud.recordLostInjection
+                (
+                    this->positions_[k] + shift,
+                    "it passed the whole mesh within one step of deltaT"
+                );
             }
         }
     }

@@ -82,6 +82,9 @@ class PatchInflowInjection
 
         void readDone();
 
+        //- Where the mesh starts and ends along the stream (all ranks)
+        void streamExtent(scalar& sMin, scalar& sMax) const;
+
         //- Refuse a time step that carries the cloud over the mesh
         void checkStep() const;
 
