@@ -139,7 +139,7 @@ CYLINDER_ROWS = [
     Row("unknown torque", CPROPS, "torque", "{ type spinny; }", ("spinny",)),
     Row("unknown injection", CPROPS, "injectionModel", "teleport", ("teleport",)),
     Row("unknown inflow patch", CPROPS, "patchInflowCoeffs/inflowPatch", "nowhere", ("nowhere",)),
-    Row("unknown statistics patch", CPROPS, "wallStatistics/patches", "(nowhere)", ("nowhere",)),
+    Row("unknown statistics patch", CPROPS, "cloudFunctions/wallStatistics/patches", "(nowhere)", ("nowhere",)),
     Row("unknown gas interpolation", CP, "interpolation", "spline", ("spline",)),
     Row("rebound A negative", CP, "rebound", "{ normalRestitution lashkov; A -0.1; n 0.61; }",
         ("'A'",)),

@@ -114,7 +114,7 @@ def test_resume_unchanged_continues(finished: Path) -> None:
     proc = allrun(finished, "-resume")
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert P.read_counters(finished)["injected"] == 400
-    assert (finished / "postProcessing" / "cloud" / "0.0003.json").is_file()
+    assert (finished / "postProcessing" / "particleSummary" / "0.0003.json").is_file()
 
 
 def test_resume_with_nothing_to_do_fails(finished: Path) -> None:
@@ -133,14 +133,14 @@ def test_bad_edit_keeps_the_result(finished: Path) -> None:
 
 # ------------------------------------------------------------ restarts
 
-@pytest.mark.parametrize("damage", ["no state", "no wall statistics"])
+@pytest.mark.parametrize("damage", ["no state", "no cloud function sums"])
 def test_complete_time_without_state_is_refused(finished: Path, damage: str) -> None:
     state = finished / END / "uniform" / "lagrangian" / "cloud" / "cloudState"
     if damage == "no state":
         state.unlink()
     else:
         text = state.read_text()
-        start = text.index("wallStatistics")
+        start = text.index("cloudFunctions")
         depth = 0
         for i in range(text.index("{", start), len(text)):
             depth += {"{": 1, "}": -1}.get(text[i], 0)

@@ -300,7 +300,7 @@ def test_state_is_per_rank(prepared: Path) -> None:
         shares.append(s["thisRank"]["counters"]["injected"])
         total = s["counters"]["injected"]
     assert sum(shares) == total == P.read_counters(prepared, "0.0001")["injected"] > 0
-    assert json.loads((prepared / "postProcessing" / "cloud" / "0.0001.json").read_text())["ranks"] == 3
+    assert json.loads((prepared / "postProcessing" / "particleSummary" / "0.0001.json").read_text())["ranks"] == 3
 
 
 @pytest.mark.slow

@@ -254,7 +254,7 @@ def make_dusty(case: Path, gas: Path, r: Run, physics: str, seed: int) -> None:
     foam_set(case, cl, "lift", f"{{ type {ph['lift']}; }}")
     foam_set(case, cl, "torque", f"{{ type {ph['torque']}; }}")
     # stock computes no phase fields: switch their averaging off
-    foam_set(case, cl, "phaseFields", "{ averagingStart 1e30; }")
+    foam_set(case, cl, "cloudFunctions/phaseFields", "{ type particlePhaseFields; averagingStart 1e30; }")
     foam_set(case, cl, "injectionModel", "cloudBlock")
     w = BLOCK_WIDTH[r.d]
     coeffs = (

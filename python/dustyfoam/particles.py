@@ -16,7 +16,7 @@ Commands (``python -m dustyfoam.particles <command> ...``):
     nearest valid one.
 ``summary <case>``
     Read ``postProcessing/wallStatistics/<latest>/<patch>.csv`` and the
-    cloud's counters (``postProcessing/cloud/<time>.json``, written by the
+    cloud's counters (``postProcessing/particleSummary/<time>.json``, written by the
     solver) and write ``postProcessing/particleSummary.json``; link the
     frozen gas fields of ``0/`` into every written time (for ParaView).
 """
@@ -269,7 +269,8 @@ def read_counters(where: Path, time: str | None = None) -> dict[str, int]:
     """The cloud's counters over all ranks at ``time`` (default: the latest written).
 
     ``where`` is the case, or a file in it (e.g. its ``log.dustyParcelFoam``).
-    The solver writes them as ``postProcessing/cloud/<time>.json``.
+    The solver's ``particleSummary`` cloud function writes them as
+    ``postProcessing/particleSummary/<time>.json``.
     """
     case = where if where.is_dir() else where.parent
     data = read_counters_json(case, time)
@@ -277,16 +278,25 @@ def read_counters(where: Path, time: str | None = None) -> dict[str, int]:
     return {k: int(data[k]) for k in keys}
 
 
-def read_counters_json(case: Path, time: str | None = None) -> dict[str, float]:
-    """Everything of ``postProcessing/cloud/<time>.json`` (default: the latest time)."""
-    root = case / "postProcessing" / "cloud"
+def read_counters_json(case: Path, time: str | None = None) -> dict[str, object]:
+    """Everything of ``postProcessing/particleSummary/<time>.json`` (default: the latest time)."""
+    root = case / "postProcessing" / "particleSummary"
     files = sorted(root.glob("*.json"), key=lambda p: float(p.stem)) if root.is_dir() else []
     if not files:
-        raise ParticleCaseError(f"{case}: no counters written (postProcessing/cloud/<time>.json)")
+        raise ParticleCaseError(
+            f"{case}: no counters written (postProcessing/particleSummary/<time>.json; "
+            "the cloud's properties need cloudFunctions {{ particleSummary {{ type particleSummary; }} }})")
     f = root / f"{time}.json" if time is not None else files[-1]
     if not f.is_file():
         raise ParticleCaseError(f"{case}: no counters at time {time}")
-    return json.loads(f.read_text())
+    data: dict[str, object] = json.loads(f.read_text())
+    return data
+
+
+def summary_complete(case: Path) -> bool:
+    """True if the summary step has run on the case (the wall curves are in its particleSummary.json)."""
+    f = case / "postProcessing" / "particleSummary.json"
+    return f.is_file() and "dE_over_E_incoming" in json.loads(f.read_text())
 
 
 def link_gas_fields(case: Path) -> int:
@@ -313,11 +323,10 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     """Counters and wall statistics of a finished particle run (and the gas links for ParaView)."""
     link_gas_fields(case)
     bins = read_wall_statistics(case, patch)
-    counters = read_counters(case, time_dirs(case / "postProcessing" / "wallStatistics")[-1])
+    result = read_counters_json(case, time_dirs(case / "postProcessing" / "wallStatistics")[-1])
     w = bins.particles
     total = float(w.sum())
     mean_de = float((w * bins.mean_dE_over_E).sum() / total) if total > 0 else 0.0
-    result: dict[str, object] = dict(counters)
     result.update(
         impact_parcels=int(bins.parcels.sum()),
         mean_dE_over_E=mean_de,
@@ -388,7 +397,7 @@ def energy_loss_per_incoming(case: Path, patch: str = "cylinder") -> tuple[NDArr
     theta0 = np.radians(np.array(cols["theta_min_deg"]))
     theta1 = np.radians(np.array(cols["theta_max_deg"]))
     lost = np.array(cols["energy_lost_J"])
-    energy = float(read_counters_json(case, t)["injected_energy_J"])
+    energy = float(read_counters_json(case, t)["injected_energy_J"])  # type: ignore[arg-type]
     width = float(FoamFile(case / "constant" / "cloudParameters")["cloudWidth"])  # type: ignore[arg-type]
     radius = 0.5 * float(FoamFile(case / "constant" / "caseParameters")["D"])  # type: ignore[arg-type]
     strip = 2 * radius * np.abs(np.sin(np.minimum(theta1, np.pi / 2)) - np.sin(np.minimum(theta0, np.pi / 2)))

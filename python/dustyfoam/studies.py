@@ -60,7 +60,7 @@ class Scenario:
 def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     """Copy the particle tutorial to ``out/<name>``, set the entries, run it."""
     case = out / s.name
-    if (case / "postProcessing" / "particleSummary.json").is_file():
+    if summary_complete(case):
         return case  # done before
     if case.exists():
         shutil.rmtree(case)

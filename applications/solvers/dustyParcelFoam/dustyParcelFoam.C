@@ -68,6 +68,7 @@ Usage
 
 #include "fvCFD.H"
 #include "dustyCloud.H"
+#include "dustyFoamVersion.H"
 #include "clockTime.H"
 #include "OFstream.H"
 #include "IFstream.H"
@@ -145,13 +146,7 @@ int main(int argc, char *argv[])
 
     Info<< "Constructing cloud " << cloudName << nl << endl;
     dustyCloud cloud(cloudName, mesh, args.found("newParameters"));
-    {
-        // The project's version: the first line of $DUSTYFOAM_DIR/VERSION
-        string version("unknown");
-        IFstream versionFile(fileName(getEnv("DUSTYFOAM_DIR"))/"VERSION");
-        if (versionFile.good()) { versionFile.getLine(version); }
-        Info<< "dustyFoam version " << version.c_str() << nl << endl;
-    }
+    Info<< "dustyFoam version " << dustyFoamVersion().c_str() << nl << endl;
 
     if (checkInputs)
     {

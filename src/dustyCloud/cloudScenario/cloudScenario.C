@@ -19,7 +19,7 @@ License
 
 const Foam::wordList Foam::cloudScenario::outputOnlyEntries
 ({
-    "FoamFile", "parcelHistory", "phaseFields",
+    "FoamFile",
     // run control of a case's parameter file included in the properties
     "endTime", "nWrites", "writeInterval", "infoInterval"
 });
@@ -105,6 +105,7 @@ void Foam::cloudScenario::compare
 Foam::cloudScenario::cloudScenario
 (
     const dictionary& properties,
+    const wordList& outputOnlyFunctions,
     const Time& runTime,
     const volVectorField& U,
     const volScalarField& p,
@@ -118,6 +119,14 @@ Foam::cloudScenario::cloudScenario
         if (!outputOnlyEntries.found(e.keyword()))
         {
             props.add(e.clone(props).ptr());
+        }
+    }
+    if (props.found("cloudFunctions"))
+    {
+        dictionary& functions = props.subDict("cloudFunctions");
+        for (const word& name : outputOnlyFunctions)
+        {
+            functions.remove(name);
         }
     }
     dict_.add("cloudProperties", props);

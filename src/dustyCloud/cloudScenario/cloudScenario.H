@@ -23,10 +23,12 @@ Description
     compares the start time's record with the case's current inputs and
     refuses to continue a run whose inputs have changed, naming each entry
     that differs (old and new value), unless the user asks for it
-    (dustyParcelFoam -newParameters). Entries that only select output
-    (\c parcelHistory, \c phaseFields) and the run control that a case's
-    parameter file may bring into the properties (\c endTime, \c nWrites,
-    \c writeInterval, \c infoInterval) are not part of it.
+    (dustyParcelFoam -newParameters). The cloud functions that only write
+    (CloudFunction::outputOnly: particleSummary, parcelHistory,
+    particlePhaseFields) and the run control that a case's parameter file
+    may bring into the properties (\c endTime, \c nWrites,
+    \c writeInterval, \c infoInterval) are not part of it; functions with
+    sums (wallStatistics, erosion, ...) are.
 
     The gas sums are compared to a relative 1e-9, since their order of
     summation depends on the decomposition; everything else exactly (at
@@ -86,10 +88,12 @@ public:
 
     // Constructors
 
-        //- From the cloud properties, the time and the frozen gas fields
+        //- From the cloud properties, the names of its output-only cloud
+        //  functions, the time and the frozen gas fields
         cloudScenario
         (
             const dictionary& properties,
+            const wordList& outputOnlyFunctions,
             const Time& runTime,
             const volVectorField& U,
             const volScalarField& p,

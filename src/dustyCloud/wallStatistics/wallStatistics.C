@@ -50,10 +50,12 @@ Foam::scalar Foam::wallStatistics::theta(const point& x) const
 Foam::wallStatistics::wallStatistics
 (
     const fvMesh& mesh,
-    const dictionary& dict
+    const dictionary& dict,
+    const word& name
 )
 :
     mesh_(mesh),
+    name_(name),
     patches_(),
     patchSlot_(mesh.boundaryMesh().size(), -1),
     centre_(dict.get<vector>("centre")),
@@ -139,15 +141,17 @@ void Foam::wallStatistics::record
 (
     const label patchi,
     const point& x,
-    const vector& Uin,
     const vector& nw,
-    const scalar Ein,
-    const scalar Eout,
-    const scalar m,
-    const label contacts,
+    const wallImpactResult& r,
     const scalar w
 )
 {
+    const vector& Uin = r.Uin;
+    const scalar Ein = r.Ein;
+    const scalar Eout = r.Eout;
+    const scalar m = r.mass;
+    const label contacts = r.nContacts;
+
     const label slot = patchSlot_[patchi];
     if (slot < 0)
     {
@@ -280,7 +284,7 @@ void Foam::wallStatistics::write(const Time& runTime) const
         const word& name = mesh_.boundaryMesh()[patches_[slot]].name();
         const fileName dir
         (
-            runTime.globalPath()/"postProcessing"/"wallStatistics"
+            runTime.globalPath()/"postProcessing"/name_
            /runTime.timeName()
         );
         mkDir(dir);

@@ -61,6 +61,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "dictionary.H"
 #include "scalarList.H"
+#include "wallImpactResult.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,6 +90,9 @@ private:
     // Private Data
 
         const fvMesh& mesh_;
+
+        //- Output folder under postProcessing/
+        const word name_;
 
         labelList patches_;
 
@@ -122,26 +126,28 @@ public:
 
     // Constructors
 
-        wallStatistics(const fvMesh& mesh, const dictionary& dict);
+        //- Construct from the mesh, the coefficients and the name of the
+        //  output folder under postProcessing/
+        wallStatistics
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const word& name = "wallStatistics"
+        );
 
 
     // Member Functions
 
         scalar referenceSpeed() const { return referenceSpeed_; }
 
-        //- Record one impact of a parcel: incident velocity Uin, outward wall
-        //  normal nw, kinetic energies of one particle before and after,
-        //  its mass, the contacts of its rebound and the parcel's weight
+        //- Record one impact of a parcel at x: outward wall normal nw, the
+        //  wall model's record r (per particle) and the parcel's weight w
         void record
         (
             const label patchi,
             const point& x,
-            const vector& Uin,
             const vector& nw,
-            const scalar Ein,
-            const scalar Eout,
-            const scalar m,
-            const label contacts,
+            const wallImpactResult& r,
             const scalar w
         );
 

@@ -17,9 +17,7 @@ License
 #include "CollisionModel.H"
 #include "meshTools.H"
 #include "emptyPolyPatch.H"
-#include "csvFile.H"
 #include "OStringStream.H"
-#include "SortableList.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -57,7 +55,7 @@ Foam::dictionary Foam::DustyCloud<ParcelType>::counters(const bool total) const
 {
     labelList escaped(nEscaped_);
     label injected = nInjected_, deposited = nDeposited_, lost = nLost_;
-    label wallHits = nWallHits_;
+    label wallHits = nWallHits_, impacts = nImpacts_;
     scalar mass = injectedMass_, energy = injectedEnergy_;
     if (total)
     {
@@ -67,6 +65,7 @@ Foam::dictionary Foam::DustyCloud<ParcelType>::counters(const bool total) const
         reduce(deposited, sumOp<label>());
         reduce(lost, sumOp<label>());
         reduce(wallHits, sumOp<label>());
+        reduce(impacts, sumOp<label>());
         reduce(mass, sumOp<scalar>());
         reduce(energy, sumOp<scalar>());
     }
@@ -76,6 +75,7 @@ Foam::dictionary Foam::DustyCloud<ParcelType>::counters(const bool total) const
     c.add("deposited", deposited);
     c.add("lost", lost);
     c.add("wallHits", wallHits);
+    c.add("impacts", impacts);
     c.add("escaped", escaped);
     c.add("injectedMass", mass);
     c.add("injectedEnergy", energy);
@@ -90,6 +90,7 @@ void Foam::DustyCloud<ParcelType>::setCounters(const dictionary& c)
     nDeposited_ = c.get<label>("deposited");
     nLost_ = c.get<label>("lost");
     nWallHits_ = c.get<label>("wallHits");
+    nImpacts_ = c.get<label>("impacts");
     injectedMass_ = c.get<scalar>("injectedMass");
     injectedEnergy_ = c.get<scalar>("injectedEnergy");
     const labelList e(c.get<labelList>("escaped"));
@@ -101,6 +102,28 @@ void Foam::DustyCloud<ParcelType>::setCounters(const dictionary& c)
             << exit(FatalIOError);
     }
     nEscaped_ = e;
+}
+
+
+template<class ParcelType>
+void Foam::DustyCloud<ParcelType>::checkObsoleteEntries() const
+{
+    // The entries of the old layout would be ignored: refuse them
+    const wordList moved({"wallStatistics", "phaseFields", "parcelHistory"});
+    const wordList types
+    ({
+        "wallStatistics", "particlePhaseFields", "parcelHistory"
+    });
+    forAll(moved, i)
+    {
+        if (properties_.found(moved[i]))
+        {
+            FatalIOErrorInFunction(properties_)
+                << "entry " << moved[i] << " is now a cloud function: move it"
+                << " into cloudFunctions { " << moved[i] << " { type "
+                << types[i] << "; ... } }" << exit(FatalIOError);
+        }
+    }
 }
 
 
@@ -121,15 +144,15 @@ void Foam::DustyCloud<ParcelType>::readState(const bool newParameters)
 
     const bool complete =
         state_.found("counters")
-     && state_.found("wallStatistics")
+     && state_.found("cloudFunctions")
      && state_.found("scenario");
     if (!returnReduce(complete, andOp<bool>()))
     {
         FatalErrorInFunction
             << "Time " << runTime.timeName() << " is a written time of this"
             << " case, but its cloud state " << state_.objectPath()
-            << (state_.size() ? " lacks its counters, wall statistics or"
-                " scenario record" : " is missing")
+            << (state_.size() ? " lacks its counters, cloud functions' sums"
+                " or scenario record" : " is missing")
             << " (on at least one rank): the run cannot continue from it"
             << " exactly. Restart from an earlier time, or remove "
             << runTime.timeName() << " and later times." << exit(FatalError);
@@ -179,16 +202,28 @@ void Foam::DustyCloud<ParcelType>::readState(const bool newParameters)
      && state_.subDict("thisRank").get<label>("nCells") == mesh_.nCells();
     reduce(own, andOp<bool>());
 
+    // A function with sums that the written time lacks (added since, with
+    // -newParameters) starts from zero
+    for (const word& name : functions_.stateNames())
+    {
+        if (!state_.subDict("cloudFunctions").found(name))
+        {
+            WarningInFunction
+                << "cloud function " << name << " has no sums at time "
+                << runTime.timeName() << ": it starts from zero" << endl;
+        }
+    }
+
     if (own)
     {
         const dictionary& r = state_.subDict("thisRank");
         setCounters(r.subDict("counters"));
-        wallStatistics_.readState(r.subDict("wallStatistics"));
+        functions_.readState(r.subDict("cloudFunctions"));
     }
     else if (Pstream::master())
     {
         setCounters(state_.subDict("counters"));
-        wallStatistics_.readState(state_.subDict("wallStatistics"));
+        functions_.readState(state_.subDict("cloudFunctions"));
     }
 }
 
@@ -209,11 +244,7 @@ void Foam::DustyCloud<ParcelType>::writeState() const
     s.set("nProcs", Pstream::nProcs());
     s.set("rank", Pstream::myProcNo());
     s.set("counters", counters(true));
-    {
-        dictionary ws;
-        wallStatistics_.writeState(ws, true);
-        s.set("wallStatistics", ws);
-    }
+    s.set("cloudFunctions", functions_.state(true));
 
     // This rank's own share (continued by the same ranks)
     if (Pstream::parRun())
@@ -221,9 +252,7 @@ void Foam::DustyCloud<ParcelType>::writeState() const
         dictionary r;
         r.add("nCells", mesh_.nCells());
         r.add("counters", counters(false));
-        dictionary ws;
-        wallStatistics_.writeState(ws, false);
-        r.add("wallStatistics", ws);
+        r.add("cloudFunctions", functions_.state(false));
         s.set("thisRank", r);
     }
 
@@ -279,7 +308,12 @@ Foam::DustyCloud<ParcelType>::DustyCloud
         )
     ),
     gas_(mesh, properties_.subOrEmptyDict("frozenGas")),
-    scenario_(properties_, mesh.time(), gas_.U(), gas_.p(), gas_.T(), gas_.rho()),
+    functions_(properties_, *this),
+    scenario_
+    (
+        properties_, functions_.outputOnlyNames(), mesh.time(),
+        gas_.U(), gas_.p(), gas_.T(), gas_.rho()
+    ),
     maxCo_(properties_.getOrDefault<scalar>("maxCo", 0.3)),
     maxSubSteps_(properties_.getOrDefault<label>("maxSubSteps", 10000)),
     cellLength_(),
@@ -287,8 +321,6 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     lift_(liftModel::New(properties_.subDict("lift"))),
     torque_(torqueModel::New(properties_.subDict("torque"))),
     cutDepth_(0),
-    wallStatistics_(mesh, properties_.subDict("wallStatistics")),
-    phaseFields_(mesh, cloudName, properties_.subOrEmptyDict("phaseFields")),
     injection_(nullptr),
     wallInteraction_(nullptr),
     collision_(nullptr),
@@ -296,16 +328,14 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     nDeposited_(0),
     nLost_(0),
     nWallHits_(0),
+    nImpacts_(0),
     nEscaped_(mesh.boundaryMesh().nNonProcessor(), Zero),
     injectedMass_(0),
     injectedEnergy_(0),
-    nLostWarnings_(0),
-    nHistoryParcels_
-    (
-        properties_.subOrEmptyDict("parcelHistory")
-       .getOrDefault<label>("nParcels", 0)
-    )
+    nLostWarnings_(0)
 {
+    checkObsoleteEntries();
+
     if (maxCo_ <= 0 || maxCo_ > 10)
     {
         FatalIOErrorInFunction(properties_)
@@ -355,7 +385,8 @@ Foam::DustyCloud<ParcelType>::DustyCloud
         << " parcels read, drag " << drag_->type()
         << ", lift " << lift_->type() << ", torque " << torque_->type()
         << ", wall " << wallInteraction_->type()
-        << ", collisions " << collision_->type() << nl << endl;
+        << ", collisions " << collision_->type() << ", functions "
+        << functions_.size() << nl << endl;
 }
 
 
@@ -376,38 +407,24 @@ bool Foam::DustyCloud<ParcelType>::wallImpact
     const vector& nw
 )
 {
-    const vector Uin(p.U());
-    const scalar m = mass(p);
-    const scalar Ein = kineticEnergy(p);
     ++nWallHits_;
 
-    if ((Uin & nw) <= 0)
+    if ((p.U() & nw) <= 0)
     {
         // Grazing a wall face while moving away (a corner): nothing to do
         return true;
     }
 
-    p.nContacts() = 0;
-    const bool keep = wallInteraction_->correct(p, nw);
+    const wallImpactResult r(wallInteraction_->impact(p, nw));
     ++p.nImpacts();
+    ++nImpacts_;
 
-    const scalar Eout = keep ? kineticEnergy(p) : 0;
+    functions_.wallImpact(p, patchi, nw, r);
 
-    wallStatistics_.record
-    (
-        patchi, p.position(), Uin, nw, Ein, Eout, m, p.nContacts(),
-        p.nParticle()
-    );
-
-    if (!keep)
+    if (!r.keep || (p.U() & nw) >= 0)
     {
-        ++nDeposited_;
-        return false;
-    }
-
-    if ((p.U() & nw) >= 0)
-    {
-        // No velocity away from the wall left: the particle stays there
+        // Removed, or no velocity away from the wall left: the particle
+        // stays there
         ++nDeposited_;
         return false;
     }
@@ -484,122 +501,7 @@ void Foam::DustyCloud<ParcelType>::evolve()
 
     collision_->collide();
 
-    phaseFields_.sample(*this, mesh_.time().value());
-
-    if (nHistoryParcels_ > 0)
-    {
-        writeHistory();
-    }
-}
-
-
-template<class ParcelType>
-void Foam::DustyCloud<ParcelType>::writeHistory() const
-{
-    // id t x y z Ux Uy Uz omegax omegay omegaz
-    DynamicList<FixedList<scalar, 11>> rows;
-    for (const parcelType& p : *this)
-    {
-        if (p.origProc() == 0 && p.origId() < nHistoryParcels_)
-        {
-            const vector x(p.position());
-            rows.append
-            (
-                FixedList<scalar, 11>
-                ({
-                    scalar(p.origId()), mesh_.time().value(),
-                    x.x(), x.y(), x.z(),
-                    p.U().x(), p.U().y(), p.U().z(),
-                    p.omega().x(), p.omega().y(), p.omega().z()
-                })
-            );
-        }
-    }
-
-    List<List<FixedList<scalar, 11>>> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = rows;
-    Pstream::gatherList(all);
-
-    if (!Pstream::master())
-    {
-        return;
-    }
-
-    autoPtr<OFstream> osPtr
-    (
-        appendCsv
-        (
-            mesh_.time(), "parcelHistory.csv",
-            "id,t,x,y,z,Ux,Uy,Uz,omegax,omegay,omegaz"
-        )
-    );
-    OFstream& os = osPtr();
-
-    // By parcel (candidate) id: the same rows in the same order on any ranks
-    DynamicList<FixedList<scalar, 11>> allRows;
-    for (const auto& procRows : all)
-    {
-        allRows.append(procRows);
-    }
-    SortableList<scalar> ids(allRows.size());
-    forAll(allRows, i)
-    {
-        ids[i] = allRows[i][0];
-    }
-    ids.sort();
-    for (const label k : ids.indices())
-    {
-        const FixedList<scalar, 11>& r = allRows[k];
-        os  << label(r[0]);
-        for (label i = 1; i < 11; ++i)
-        {
-            os  << ',' << r[i];
-        }
-        os  << nl;
-    }
-}
-
-
-template<class ParcelType>
-void Foam::DustyCloud<ParcelType>::writeCounters() const
-{
-    const dictionary c(counters(true));
-    const label inFlight = nParcelsTotal();
-    const label impacts = wallStatistics_.nImpactsTotal();
-    if (!Pstream::master())
-    {
-        return;
-    }
-
-    const Time& runTime = mesh_.time();
-    const fileName dir(runTime.globalPath()/"postProcessing"/cloudName_);
-    mkDir(dir);
-    OFstream os(dir/runTime.timeName() + ".json");
-    os.precision(std::numeric_limits<scalar>::max_digits10);
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-    const labelList escaped(c.get<labelList>("escaped"));
-
-    os  << "{" << nl
-        << "  \"time\": " << runTime.value() << "," << nl
-        << "  \"injected\": " << c.get<label>("injected") << "," << nl
-        << "  \"in_flight\": " << inFlight << "," << nl
-        << "  \"escaped\": " << sum(escaped) << "," << nl
-        << "  \"deposited\": " << c.get<label>("deposited") << "," << nl
-        << "  \"lost\": " << c.get<label>("lost") << "," << nl
-        << "  \"impacts\": " << impacts << "," << nl
-        << "  \"injected_mass_kg\": " << c.get<scalar>("injectedMass") << ","
-        << nl
-        << "  \"injected_energy_J\": " << c.get<scalar>("injectedEnergy")
-        << "," << nl
-        << "  \"escaped_per_patch\": {";
-    forAll(escaped, patchi)
-    {
-        os  << (patchi ? ", " : "") << "\"" << pbm[patchi].name().c_str()
-            << "\": " << escaped[patchi];
-    }
-    os  << "}," << nl
-        << "  \"ranks\": " << Pstream::nProcs() << nl
-        << "}" << nl;
+    functions_.postEvolve();
 }
 
 
@@ -614,6 +516,13 @@ template<class ParcelType>
 Foam::label Foam::DustyCloud<ParcelType>::nInjectedTotal() const
 {
     return returnReduce(nInjected_, sumOp<label>());
+}
+
+
+template<class ParcelType>
+Foam::label Foam::DustyCloud<ParcelType>::nImpactsTotal() const
+{
+    return returnReduce(nImpacts_, sumOp<label>());
 }
 
 
@@ -637,7 +546,7 @@ void Foam::DustyCloud<ParcelType>::info(const scalar stepWallTime) const
         << ", escaped " << sum(escaped)
         << ", deposited " << returnReduce(nDeposited_, sumOp<label>())
         << ", lost " << returnReduce(nLost_, sumOp<label>())
-        << ", impacts " << wallStatistics_.nImpactsTotal()
+        << ", impacts " << nImpactsTotal()
         << ", wall time/step " << stepWallTime << " s" << endl;
 }
 
@@ -649,9 +558,7 @@ void Foam::DustyCloud<ParcelType>::writeFields() const
     collision_->write();
     injection_->write();
     writeState();
-    writeCounters();
-    wallStatistics_.write(mesh_.time());
-    phaseFields_.write(*this);
+    functions_.write();
 }
 
 

@@ -41,13 +41,19 @@ Usage
     injectionModel  cloudBlock;  cloudBlockCoeffs { ... }
     wallInteractionModel nonSphericalRebound; nonSphericalReboundCoeffs {..}
     collisionModel  none;
-    wallStatistics  { centre (0 0 0); stagnationDirection (-1 0 0);
-                      binWidth 5; referenceSpeed 600; }
-    phaseFields     { averagingStart 0; }
-    parcelHistory   { nParcels 4; }  // optional: every step, the state of
-                                     // the first parcels injected, in
-                                     // postProcessing/parcelHistory.csv
+    cloudFunctions                   // optional, none mandatory
+    {
+        wallStatistics  { type wallStatistics; centre (0 0 0);
+                          stagnationDirection (-1 0 0); binWidth 5;
+                          referenceSpeed 600; }
+        particleSummary { type particleSummary; }
+        phaseFields     { type particlePhaseFields; averagingStart 0; }
+        parcelHistory   { type parcelHistory; nParcels 4; }
+    }
     \endverbatim
+    See CloudFunction for the functions. The wall-interaction model returns
+    the record of each impact (wallImpactResult) and the cloud hands it to
+    every function.
 
 SourceFiles
     DustyCloudI.H
@@ -68,8 +74,7 @@ SourceFiles
 #include "liftModel.H"
 #include "torqueModel.H"
 #include "particleShape.H"
-#include "wallStatistics.H"
-#include "particlePhaseFields.H"
+#include "CloudFunctionList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,6 +118,9 @@ private:
 
         frozenGas gas_;
 
+        //- What it samples and writes (written by the const writeFields)
+        mutable CloudFunctionList<DustyCloud<ParcelType>> functions_;
+
         //- What this run is made with (compared at a restart)
         cloudScenario scenario_;
 
@@ -131,10 +139,6 @@ private:
         //- Cut depth of cutPrism parcels (cloud-wide, from the injection)
         scalar cutDepth_;
 
-        wallStatistics wallStatistics_;
-
-        particlePhaseFields phaseFields_;
-
         autoPtr<InjectionModel<DustyCloud<ParcelType>>> injection_;
         autoPtr<WallInteractionModel<DustyCloud<ParcelType>>> wallInteraction_;
         autoPtr<CollisionModel<DustyCloud<ParcelType>>> collision_;
@@ -144,6 +148,10 @@ private:
         label nDeposited_;
         label nLost_;
         label nWallHits_;
+
+        //- Impacts: wall hits moving into the wall (handed to the
+        //  wall-interaction model)
+        label nImpacts_;
 
         //- Parcels escaped per non-processor patch (the patches every rank
         //  has, in the same order)
@@ -156,10 +164,6 @@ private:
         //- Rate of lost-parcel warnings
         label nLostWarnings_;
 
-        //- Parcels whose history is written: the first injection candidates
-        //  (origProc 0, origId = the candidate index, on any number of ranks)
-        label nHistoryParcels_;
-
 
     // Private Member Functions
 
@@ -169,19 +173,12 @@ private:
         //  with the same inputs) and take over its counters and sums
         void readState(const bool newParameters);
 
-        //- This rank's counters (or the totals over all ranks)
-        dictionary counters(const bool total) const;
-
         void setCounters(const dictionary& c);
 
         void writeState() const;
 
-        //- The counters over all ranks, as JSON for the post-processing:
-        //  postProcessing/<cloud>/<time>.json (master)
-        void writeCounters() const;
-
-        //- Append the tracked parcels' state to parcelHistory.csv
-        void writeHistory() const;
+        //- Entries of the old layout (before cloudFunctions) are refused
+        void checkObsoleteEntries() const;
 
         //- No copy
         DustyCloud(const DustyCloud&) = delete;
@@ -240,8 +237,11 @@ public:
             {
                 return *collision_;
             }
-            wallStatistics& wallStats() { return wallStatistics_; }
-            const wallStatistics& wallStats() const { return wallStatistics_; }
+            const CloudFunctionList<DustyCloud<ParcelType>>& functions()
+            const
+            {
+                return functions_;
+            }
 
             //- The run state dictionary (submodels keep their state there)
             dictionary& state() { return state_; }
@@ -310,6 +310,15 @@ public:
             //- Total injected (all ranks)
             label nInjectedTotal() const;
 
+            //- Wall impacts (all ranks)
+            label nImpactsTotal() const;
+
+            //- This rank's counters (or the totals over all ranks,
+            //  collective): injected, deposited, lost, wallHits, impacts,
+            //  escaped (per non-processor patch), injectedMass,
+            //  injectedEnergy
+            dictionary counters(const bool total) const;
+
             //- True once injection has finished and no parcel is left
             bool finished() const;
 
@@ -319,7 +328,7 @@ public:
 
         // I-O
 
-            //- Write parcels, state, statistics and phase fields
+            //- Write parcels, the state and the cloud functions' output
             virtual void writeFields() const;
 };
 

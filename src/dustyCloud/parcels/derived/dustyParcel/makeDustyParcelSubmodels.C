@@ -29,6 +29,11 @@ Description
 #include "SphereRebound.H"
 #include "NonSphericalReboundWall.H"
 
+#include "WallStatistics.H"
+#include "ParticleSummary.H"
+#include "ParcelHistory.H"
+#include "ParticlePhaseFields.H"
+
 #include "NoCollision.H"
 #include "DSMCCollision.H"
 
@@ -51,6 +56,12 @@ namespace Foam
     makeWallInteractionModelType(RestitutionWall, CloudType);
     makeWallInteractionModelType(SphereRebound, CloudType);
     makeWallInteractionModelType(NonSphericalReboundWall, CloudType);
+
+    makeCloudFunction(CloudType);
+    makeCloudFunctionType(WallStatistics, CloudType);
+    makeCloudFunctionType(ParticleSummary, CloudType);
+    makeCloudFunctionType(ParcelHistory, CloudType);
+    makeCloudFunctionType(ParticlePhaseFields, CloudType);
 
     makeCollisionModel(CloudType);
     makeCollisionModelType(NoCollision, CloudType);

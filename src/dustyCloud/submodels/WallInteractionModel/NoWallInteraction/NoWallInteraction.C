@@ -31,10 +31,11 @@ template<class CloudType>
 bool Foam::NoWallInteraction<CloudType>::correct
 (
     typename CloudType::parcelType& p,
-    const vector& nw
+    const vector& nw,
+    label& nContacts
 )
 {
-    p.nContacts() = 0;
+    nContacts = 0;
     return false;
 }
 

@@ -35,14 +35,15 @@ template<class CloudType>
 bool Foam::NonSphericalReboundWall<CloudType>::correct
 (
     typename CloudType::parcelType& p,
-    const vector& nw
+    const vector& nw,
+    label& nContacts
 )
 {
     const particleShape shape(this->owner().shape(p));
     const reboundResult r =
         model_.rebound(shape, p.rho(), p.U(), p.omega(), p.orientation(), -nw);
 
-    p.nContacts() = r.nContacts;
+    nContacts = r.nContacts;
     if (!r.converged)
     {
         ++nNotConverged_;

@@ -43,12 +43,13 @@ template<class CloudType>
 bool Foam::RestitutionWall<CloudType>::correct
 (
     typename CloudType::parcelType& p,
-    const vector& nw
+    const vector& nw,
+    label& nContacts
 )
 {
     const vector Un((p.U() & nw)*nw);
     p.U() = -e_*Un + mu_*(p.U() - Un);
-    p.nContacts() = 1;
+    nContacts = 1;
     return true;
 }
 

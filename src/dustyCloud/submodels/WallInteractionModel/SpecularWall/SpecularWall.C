@@ -31,11 +31,12 @@ template<class CloudType>
 bool Foam::SpecularWall<CloudType>::correct
 (
     typename CloudType::parcelType& p,
-    const vector& nw
+    const vector& nw,
+    label& nContacts
 )
 {
     p.U() -= 2*(p.U() & nw)*nw;
-    p.nContacts() = 1;
+    nContacts = 1;
     return true;
 }
 

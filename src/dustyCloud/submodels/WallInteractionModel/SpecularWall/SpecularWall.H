@@ -57,7 +57,12 @@ public:
     virtual ~SpecularWall() = default;
 
     //- Apply to a parcel at the wall (nw: outward normal)
-    virtual bool correct(typename CloudType::parcelType& p, const vector& nw);
+    virtual bool correct
+    (
+        typename CloudType::parcelType& p,
+        const vector& nw,
+        label& nContacts
+    );
 };
 
 

@@ -32,12 +32,13 @@ template<class CloudType>
 bool Foam::SphereRebound<CloudType>::correct
 (
     typename CloudType::parcelType& p,
-    const vector& nw
+    const vector& nw,
+    label& nContacts
 )
 {
     // Sphere of the parcel's radius; wall normal into the gas
     const bool hit = model_.reboundSphere(p.rEq(), p.U(), p.omega(), -nw);
-    p.nContacts() = hit ? 1 : 0;
+    nContacts = hit ? 1 : 0;
     return true;
 }
 

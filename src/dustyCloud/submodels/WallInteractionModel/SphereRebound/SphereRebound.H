@@ -74,7 +74,12 @@ public:
     virtual ~SphereRebound() = default;
 
     //- Apply to a parcel at the wall (nw: outward normal)
-    virtual bool correct(typename CloudType::parcelType& p, const vector& nw);
+    virtual bool correct
+    (
+        typename CloudType::parcelType& p,
+        const vector& nw,
+        label& nContacts
+    );
 };
 
 

@@ -31,10 +31,11 @@ template<class CloudType>
 bool Foam::StickWall<CloudType>::correct
 (
     typename CloudType::parcelType& p,
-    const vector& nw
+    const vector& nw,
+    label& nContacts
 )
 {
-    p.nContacts() = 1;
+    nContacts = 1;
     p.U() = Zero;
     p.omega() = Zero;
     return false;

@@ -58,7 +58,12 @@ public:
     virtual ~StickWall() = default;
 
     //- Apply to a parcel at the wall (nw: outward normal)
-    virtual bool correct(typename CloudType::parcelType& p, const vector& nw);
+    virtual bool correct
+    (
+        typename CloudType::parcelType& p,
+        const vector& nw,
+        label& nContacts
+    );
 };
 
 

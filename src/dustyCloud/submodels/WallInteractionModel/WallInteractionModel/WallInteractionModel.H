@@ -14,11 +14,13 @@ Class
 
 Description
     Base of the wall-interaction models: what a parcel does when it
-    reaches a wall face (Tsirkunov, Romanyuk & Panfilov, sect. 2-3). The cloud
-    measures the kinetic energy (translation and rotation) before and after
-    and records the impact in its wall statistics; a model sets the parcel's
-    velocity, angular velocity and orientation, its number of wall contacts,
-    and returns false to remove the parcel (deposit).
+    reaches a wall face (Tsirkunov, Romanyuk & Panfilov, sect. 2-3). A model
+    sets the parcel's velocity, angular velocity and orientation, gives the
+    number of wall contacts of the rebound, and returns false to remove the
+    parcel (deposit). impact() wraps it and returns the record of the impact
+    (wallImpactResult: contacts, velocities and kinetic energies of one
+    particle before and after, translation and rotation, and the impulse)
+    that the cloud hands to its cloud functions.
 
     Models: none (parcels leave at walls, not counted as impacts' rebound),
     stick, specular, restitution, sphereRebound, nonSphericalRebound.
@@ -38,6 +40,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
+#include "wallImpactResult.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -114,12 +117,23 @@ public:
         const dictionary& coeffDict() const { return coeffDict_; }
 
         //- Apply to a parcel at the wall, nw the wall's outward normal
-        //  (pointing out of the fluid). Return false to remove the parcel.
+        //  (pointing out of the fluid); set nContacts to the number of
+        //  contacts (impulses) of the rebound. Return false to remove the
+        //  parcel.
         virtual bool correct
         (
             typename CloudType::parcelType& p,
-            const vector& nw
+            const vector& nw,
+            label& nContacts
         ) = 0;
+
+        //- Apply the model to a parcel moving into the wall and return the
+        //  record of the impact (the parcel's nContacts is set to it)
+        wallImpactResult impact
+        (
+            typename CloudType::parcelType& p,
+            const vector& nw
+        );
 };
 
 
