@@ -63,7 +63,7 @@ CLOUD_PARAMETER_KEYS = (
     "gasCase", "gasTime", "cloudLength", "cloudWidth", "volumeFraction", "nParcels",
     "density", "sizeDistribution", "shapeFractions", "ratioDistribution", "bByA", "cByB",
     "wallInteraction", "restitution", "rebound", "collisionModel", "apn", "apt",
-    "interpolation", "binWidth",
+    "interpolation", "binWidth", "erosionModel", "wallMaterial",
 )
 """The entries of a particle case's ``constant/cloudParameters`` (its scenario)."""
 

@@ -29,22 +29,6 @@ const char* Foam::wallStatistics::sumNames[NSUMS] =
 };
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::scalar Foam::wallStatistics::theta(const point& x) const
-{
-    vector r(x - centre_);
-    r -= (r & axis_)*axis_;
-    const scalar magR = mag(r);
-    if (magR < VSMALL)
-    {
-        return 0;
-    }
-    const scalar c = max(-1.0, min(1.0, (r & stagnationDirection_)/magR));
-    return radToDeg(acos(c));
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::wallStatistics::wallStatistics
@@ -56,32 +40,14 @@ Foam::wallStatistics::wallStatistics
 :
     mesh_(mesh),
     name_(name),
-    patches_(),
-    patchSlot_(mesh.boundaryMesh().size(), -1),
-    centre_(dict.get<vector>("centre")),
-    stagnationDirection_(dict.get<vector>("stagnationDirection")),
-    axis_(dict.getOrDefault<vector>("axis", vector(0, 0, 1))),
-    binWidth_(dict.getOrDefault<scalar>("binWidth", 5)),
-    nBins_(0),
+    bins_(mesh, dict),
     referenceSpeed_(dict.get<scalar>("referenceSpeed")),
     nSpeedBins_(dict.getOrDefault<label>("speedBins", 60))
 {
-    if (binWidth_ <= 0 || binWidth_ > 180)
-    {
-        FatalIOErrorInFunction(dict)
-            << "binWidth " << binWidth_ << " out of range (0, 180] deg"
-            << exit(FatalIOError);
-    }
     if (referenceSpeed_ <= 0)
     {
         FatalIOErrorInFunction(dict)
             << "referenceSpeed " << referenceSpeed_ << " must be > 0"
-            << exit(FatalIOError);
-    }
-    if (mag(stagnationDirection_) < SMALL || mag(axis_) < SMALL)
-    {
-        FatalIOErrorInFunction(dict)
-            << "stagnationDirection and axis must be non-zero vectors"
             << exit(FatalIOError);
     }
     if (nSpeedBins_ < 1)
@@ -90,48 +56,11 @@ Foam::wallStatistics::wallStatistics
             << "speedBins " << nSpeedBins_ << " must be >= 1"
             << exit(FatalIOError);
     }
-    axis_.normalise();
-    stagnationDirection_ -= (stagnationDirection_ & axis_)*axis_;
-    stagnationDirection_.normalise();
 
-    const polyBoundaryMesh& bm = mesh.boundaryMesh();
-    if (dict.found("patches"))
-    {
-        const wordRes names(dict.get<wordRes>("patches"));
-        const labelList ids(bm.patchSet(names).sortedToc());
-        for (const wordRe& n : names)
-        {
-            if (bm.findPatchID(n) < 0 && !n.isPattern())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "patch " << n << " of entry patches not in the mesh;"
-                    << " patches are " << bm.names() << exit(FatalIOError);
-            }
-        }
-        patches_ = ids;
-    }
-    else
-    {
-        DynamicList<label> walls;
-        forAll(bm, patchi)
-        {
-            if (isA<wallPolyPatch>(bm[patchi]))
-            {
-                walls.append(patchi);
-            }
-        }
-        patches_.transfer(walls);
-    }
-
-    forAll(patches_, slot)
-    {
-        patchSlot_[patches_[slot]] = slot;
-    }
-
-    nBins_ = label(ceil(180/binWidth_ - SMALL));
-    sums_.setSize(patches_.size(), scalarList(nBins_*NSUMS, Zero));
-    angleHist_.setSize(patches_.size(), scalarList(90, Zero));
-    speedHist_.setSize(patches_.size(), scalarList(nSpeedBins_, Zero));
+    const label nPatches = bins_.patches().size();
+    sums_.setSize(nPatches, scalarList(bins_.nBins()*NSUMS, Zero));
+    angleHist_.setSize(nPatches, scalarList(90, Zero));
+    speedHist_.setSize(nPatches, scalarList(nSpeedBins_, Zero));
 }
 
 
@@ -152,13 +81,13 @@ void Foam::wallStatistics::record
     const scalar m = r.mass;
     const label contacts = r.nContacts;
 
-    const label slot = patchSlot_[patchi];
+    const label slot = bins_.slot(patchi);
     if (slot < 0)
     {
         return;
     }
 
-    const label bin = min(label(theta(x)/binWidth_), nBins_ - 1);
+    const label bin = bins_.bin(x);
     const scalar speed = mag(Uin);
     const scalar Ep = 0.5*m*sqr(referenceSpeed_);
     const scalar dE = (Ein - Eout)/Ep;
@@ -191,7 +120,7 @@ Foam::label Foam::wallStatistics::nImpactsTotal() const
     scalar n = 0;
     forAll(sums_, slot)
     {
-        for (label bin = 0; bin < nBins_; ++bin)
+        for (label bin = 0; bin < bins_.nBins(); ++bin)
         {
             n += sums_[slot][bin*NSUMS + PARCELS];
         }
@@ -202,7 +131,7 @@ Foam::label Foam::wallStatistics::nImpactsTotal() const
 
 void Foam::wallStatistics::writeState(dictionary& dict, const bool total) const
 {
-    forAll(patches_, slot)
+    forAll(bins_.patches(), slot)
     {
         scalarList s(sums_[slot]);
         scalarList a(angleHist_[slot]);
@@ -220,16 +149,16 @@ void Foam::wallStatistics::writeState(dictionary& dict, const bool total) const
         d.add("sums", s);
         d.add("impactAngle", a);
         d.add("impactSpeed", v);
-        dict.add(mesh_.boundaryMesh()[patches_[slot]].name(), d);
+        dict.add(mesh_.boundaryMesh()[bins_.patches()[slot]].name(), d);
     }
 }
 
 
 void Foam::wallStatistics::readState(const dictionary& dict)
 {
-    forAll(patches_, slot)
+    forAll(bins_.patches(), slot)
     {
-        const word& name = mesh_.boundaryMesh()[patches_[slot]].name();
+        const word& name = mesh_.boundaryMesh()[bins_.patches()[slot]].name();
         if (!dict.found(name))
         {
             continue;
@@ -252,7 +181,7 @@ void Foam::wallStatistics::readState(const dictionary& dict)
 
 void Foam::wallStatistics::write(const Time& runTime) const
 {
-    forAll(patches_, slot)
+    forAll(bins_.patches(), slot)
     {
         scalarList s(sums_[slot]);
         scalarList a(angleHist_[slot]);
@@ -263,12 +192,12 @@ void Foam::wallStatistics::write(const Time& runTime) const
 
         // Contour length of a bin per unit depth: the body's radius from the
         // patch's face centres
-        const polyPatch& pp = mesh_.boundaryMesh()[patches_[slot]];
+        const polyPatch& pp = mesh_.boundaryMesh()[bins_.patches()[slot]];
         scalar rSum = 0;
         forAll(pp.faceCentres(), i)
         {
-            vector r(pp.faceCentres()[i] - centre_);
-            r -= (r & axis_)*axis_;
+            vector r(pp.faceCentres()[i] - bins_.centre());
+            r -= (r & bins_.axis())*bins_.axis();
             rSum += mag(r);
         }
         scalar nFaces = pp.size();
@@ -281,7 +210,7 @@ void Foam::wallStatistics::write(const Time& runTime) const
             continue;
         }
 
-        const word& name = mesh_.boundaryMesh()[patches_[slot]].name();
+        const word& name = mesh_.boundaryMesh()[bins_.patches()[slot]].name();
         const fileName dir
         (
             runTime.globalPath()/"postProcessing"/name_
@@ -295,7 +224,7 @@ void Foam::wallStatistics::write(const Time& runTime) const
             << "mean_impact_speed_m_s,mean_contacts,energy_lost_J,"
             << "contour_length_per_depth_m" << nl;
 
-        for (label bin = 0; bin < nBins_; ++bin)
+        for (label bin = 0; bin < bins_.nBins(); ++bin)
         {
             const scalar* b = &s[bin*NSUMS];
             const scalar w = b[W];
@@ -310,8 +239,8 @@ void Foam::wallStatistics::write(const Time& runTime) const
                 const scalar var = max(b[WDE2]/w - sqr(mean), 0);
                 se = nEff > 1 ? sqrt(var/(nEff - 1)) : 0;
             }
-            const scalar t0 = bin*binWidth_;
-            const scalar t1 = min((bin + 1)*binWidth_, 180.0);
+            const scalar t0 = bins_.thetaMin(bin);
+            const scalar t1 = bins_.thetaMax(bin);
             os  << 0.5*(t0 + t1) << ',' << t0 << ',' << t1 << ','
                 << b[PARCELS] << ',' << w << ',' << b[WM] << ','
                 << mean << ',' << se << ',' << alpha << ',' << speed << ','

@@ -62,6 +62,7 @@ SourceFiles
 #include "dictionary.H"
 #include "scalarList.H"
 #include "wallImpactResult.H"
+#include "thetaBins.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -94,16 +95,9 @@ private:
         //- Output folder under postProcessing/
         const word name_;
 
-        labelList patches_;
+        //- The patches and the theta bins
+        thetaBins bins_;
 
-        //- Map patch index -> index in patches_ (-1: not sampled)
-        labelList patchSlot_;
-
-        vector centre_;
-        vector stagnationDirection_;
-        vector axis_;
-        scalar binWidth_;
-        label nBins_;
         scalar referenceSpeed_;
         label nSpeedBins_;
 
@@ -115,11 +109,6 @@ private:
 
         //- Impact-speed histogram [slot][bin] (weights)
         List<scalarList> speedHist_;
-
-
-    // Private Member Functions
-
-        scalar theta(const point& x) const;
 
 
 public:

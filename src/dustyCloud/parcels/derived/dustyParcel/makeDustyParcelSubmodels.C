@@ -33,6 +33,8 @@ Description
 #include "ParticleSummary.H"
 #include "ParcelHistory.H"
 #include "ParticlePhaseFields.H"
+#include "Erosion.H"
+#include "WallFaceStatistics.H"
 
 #include "NoCollision.H"
 #include "DSMCCollision.H"
@@ -62,6 +64,8 @@ namespace Foam
     makeCloudFunctionType(ParticleSummary, CloudType);
     makeCloudFunctionType(ParcelHistory, CloudType);
     makeCloudFunctionType(ParticlePhaseFields, CloudType);
+    makeCloudFunctionType(Erosion, CloudType);
+    makeCloudFunctionType(WallFaceStatistics, CloudType);
 
     makeCollisionModel(CloudType);
     makeCollisionModelType(NoCollision, CloudType);
