@@ -265,6 +265,21 @@ def read_wall_statistics(case: Path, patch: str = "cylinder", time: str | None =
     return WallBins(**{k: np.array(cols[k]) for k in WallBins.__dataclass_fields__})
 
 
+def read_erosion(case: Path, patch: str = "cylinder", time: str | None = None) -> dict[str, NDArray[np.float64]]:
+    """``postProcessing/erosion/<time>/<patch>.csv`` (default: the latest time) as columns."""
+    root = case / "postProcessing" / "erosion"
+    if not root.is_dir():
+        raise ParticleCaseError(f"{case}: no postProcessing/erosion (cloud function erosion)")
+    if time is None:
+        time = time_dirs(root)[-1]
+    cols: dict[str, list[float]] = {}
+    with open(root / time / f"{patch}.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            for k, v in row.items():
+                cols.setdefault(k, []).append(float(v))
+    return {k: np.array(v) for k, v in cols.items()}
+
+
 def read_counters(where: Path, time: str | None = None) -> dict[str, int]:
     """The cloud's counters over all ranks at ``time`` (default: the latest written).
 
@@ -339,6 +354,17 @@ def summary(case: Path, patch: str = "cylinder") -> dict[str, object]:
     theta, flux = energy_loss_per_incoming(case, patch)
     result["dE_over_E_incoming"] = flux.tolist()
     result["dE_over_E_incoming_theta_le_30"] = incoming_fraction_up_to(bins, flux, 30.0)
+    if (case / "postProcessing" / "erosion").is_dir():
+        ero = read_erosion(case, patch)
+        area = float(ero["wall_area_m2"].sum())
+        result["erosion"] = {
+            "eroded_mass_kg": float(ero["eroded_mass_kg"].sum()),
+            "stderr_eroded_mass_kg": float(np.sqrt((ero["stderr_eroded_mass_kg"] ** 2).sum())),
+            "peak_rate_kg_m2_s": float(ero["rate_kg_m2_s"].max()),
+            "peak_theta_deg": float(ero["theta_deg"][int(np.argmax(ero["rate_kg_m2_s"]))]),
+            "peak_recession_um_h": float(ero["recession_um_h"].max()),
+            "wall_area_m2": area,
+        }
     result["warnings"] = _count_warnings(case)
     from dustyfoam import __version__
 

@@ -366,6 +366,33 @@ def energy_loss_plot(cases: dict[str, Path], out: Path, theta_max: float = 90.0)
     return out
 
 
+def erosion_plot(case: Path, out: Path, theta_max: float = 90.0) -> Path:
+    """The erosion per theta bin: rate [kg/(m^2 s)] with its standard error, and the recession [um/h]."""
+    from dustyfoam.particles import read_erosion
+
+    e = read_erosion(case)
+    ok = e["theta_deg"] <= theta_max
+    fig, ax = plt.subplots(figsize=(10.5, 4.4))
+    t, rate, err = e["theta_deg"][ok], e["rate_kg_m2_s"][ok], e["stderr_rate_kg_m2_s"][ok]
+    ax.errorbar(t, rate, yerr=err, marker="o", ms=3, capsize=2, color="C3")
+    ax.set_xlabel(r"$\theta$ from the stagnation point [deg]")
+    ax.set_ylabel(r"erosion rate [kg/(m$^2$ s)] (±1 s.e.)")
+    ax.set_xlim(0, theta_max)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    rho = float(e["rate_kg_m2_s"].max()) / float(e["recession_um_h"].max()) if e["recession_um_h"].max() > 0 else 0.0
+    if rho > 0:
+        right = ax.secondary_yaxis("right", functions=(lambda r: r / rho, lambda h: h * rho))
+        right.set_ylabel(r"wall recession [$\mu$m/h]")
+    ax.set_title(f"{case.name}: erosion of the wall, averaged over the run", fontsize=10)
+    fig.text(0.5, 0.01, scenario(case).caption(), ha="center", va="bottom", fontsize=7.5)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
 # --------------------------------------------------------------------------- #
 # Command line
 # --------------------------------------------------------------------------- #
@@ -390,6 +417,8 @@ def run(args: argparse.Namespace) -> int:
                          case / "postProcessing" / "pictures" / "energy_loss.png")
     print(a)
     print(b)
+    if (case / "postProcessing" / "erosion").is_dir():
+        print(erosion_plot(case, case / "postProcessing" / "pictures" / "erosion.png"))
     return 0
 
 
