@@ -88,7 +88,7 @@ Foam::label Foam::erosionModel::materialIndex() const
 }
 
 
-Foam::scalar Foam::erosionModel::coeff
+Foam::scalar Foam::erosionModel::readCoeff
 (
     const word& name,
     const scalar aluminium,

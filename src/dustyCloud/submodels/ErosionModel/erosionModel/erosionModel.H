@@ -79,7 +79,7 @@ protected:
 
         //- A coefficient: from <model>Coeffs if given, else the material's
         //  default; must be in [lower, upper]
-        scalar coeff
+        scalar readCoeff
         (
             const word& name,
             const scalar aluminium,

@@ -28,9 +28,9 @@ namespace Foam
 Foam::finnieErosion::finnieErosion(const dictionary& dict, const word& type)
 :
     erosionModel(dict, type),
-    flowStress_(coeff("flowStress", 1.05e9, 1.8e9, 1e6, 1e11)),
-    K_(coeff("K", 2, 2, 1e-3, 1e3)),
-    psi_(coeff("psi", 2, 2, 1e-3, 1e3))
+    flowStress_(readCoeff("flowStress", 1.05e9, 1.8e9, 1e6, 1e11)),
+    K_(readCoeff("K", 2, 2, 1e-3, 1e3)),
+    psi_(readCoeff("psi", 2, 2, 1e-3, 1e3))
 {}
 
 

@@ -28,14 +28,14 @@ namespace Foam
 Foam::okaErosion::okaErosion(const dictionary& dict, const word& type)
 :
     erosionModel(dict, type),
-    E90_(coeff("E90", 1.745e-4, 6.154e-4, 0, 1)),
-    Hv_(coeff("Hv", 1.05, 1.8, 1e-3, 100)),
-    n1_(coeff("n1", 0.715, 0.8, 0, 10)),
-    n2_(coeff("n2", 2.29, 1.3, -10, 10)),
-    k2_(coeff("k2", 2.30, 2.35, 0, 10)),
-    k3_(coeff("k3", 0.19, 0.19, -10, 10)),
-    dRef_(coeff("dRef", 326e-6, 326e-6, 1e-9, 1)),
-    VRef_(coeff("VRef", 104, 104, 1e-3, 1e5))
+    E90_(readCoeff("E90", 1.745e-4, 6.154e-4, 0, 1)),
+    Hv_(readCoeff("Hv", 1.05, 1.8, 1e-3, 100)),
+    n1_(readCoeff("n1", 0.715, 0.8, 0, 10)),
+    n2_(readCoeff("n2", 2.29, 1.3, -10, 10)),
+    k2_(readCoeff("k2", 2.30, 2.35, 0, 10)),
+    k3_(readCoeff("k3", 0.19, 0.19, -10, 10)),
+    dRef_(readCoeff("dRef", 326e-6, 326e-6, 1e-9, 1)),
+    VRef_(readCoeff("VRef", 104, 104, 1e-3, 1e5))
 {}
 
 
