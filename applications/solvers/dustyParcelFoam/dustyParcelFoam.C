@@ -22,9 +22,12 @@ Description
     by polar angle and particle-phase fields.
 
     The gas fields (U, T, p, optionally rho) are read once from the time
-    directory frozenGas.gasTime of the case (default: the start time); at a
-    restart from a later time only the parcels and the cloud's state are
-    read from there. The run ends at endTime, or, with stopWhenFinished,
+    directory frozenGas.gasTime of the case (default: the start time), with
+    the gas thermo built the standard way (psiThermo of
+    constant/thermophysicalProperties: viscosity, speed of sound, gamma;
+    createGas.H), and handed to the cloud; the cloud library reads no
+    thermophysical dictionary. At a restart from a later time only the
+    parcels and the cloud's state are read from there. The run ends at endTime, or, with stopWhenFinished,
     once the injection is done and no parcel is left; the last step is
     written whatever the write interval.
 
@@ -67,6 +70,8 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "psiThermo.H"
+#include "thermodynamicConstants.H"
 #include "dustyCloud.H"
 #include "dustyFoamVersion.H"
 #include "clockTime.H"
@@ -144,8 +149,10 @@ int main(int argc, char *argv[])
         max(runTime.controlDict().getOrDefault<label>("infoInterval", 1), 1)
     );
 
+    #include "createGas.H"
+
     Info<< "Constructing cloud " << cloudName << nl << endl;
-    dustyCloud cloud(cloudName, mesh, args.found("newParameters"));
+    dustyCloud cloud(cloudName, gas, args.found("newParameters"));
     Info<< "dustyFoam version " << dustyFoamVersion().c_str() << nl << endl;
 
     if (checkInputs)

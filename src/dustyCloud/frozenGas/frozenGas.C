@@ -13,7 +13,6 @@ License
 
 #include "frozenGas.H"
 #include "fvc.H"
-#include "physicoChemicalConstants.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -25,105 +24,23 @@ Foam::frozenGas::interpolationTypeNames
 });
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class FieldType>
-Foam::tmp<FieldType> Foam::frozenGas::readGasField
-(
-    const word& name,
-    const dictionary& dict
-) const
-{
-    IOobject io
-    (
-        name,
-        gasTime_,
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-
-    if (!io.typeHeaderOk<FieldType>(true))
-    {
-        FatalIOErrorInFunction(dict)
-            << "gas field " << name << " not found in time directory "
-            << gasTime_ << " (entry gasTime of " << dict.name() << ")" << nl
-            << "    copy the gas solution into the particle case first"
-            << exit(FatalIOError);
-    }
-
-    return tmp<FieldType>::New(io, mesh_);
-}
-
-
-void Foam::frozenGas::readThermo(const dictionary& cloudDict)
-{
-    IOdictionary thermoDict
-    (
-        IOobject
-        (
-            "thermophysicalProperties",
-            mesh_.time().constant(),
-            mesh_,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
-
-    const dictionary& type = thermoDict.subDict("thermoType");
-    const word transport(type.get<word>("transport"));
-    const word thermo(type.get<word>("thermo"));
-    const word eos(type.get<word>("equationOfState"));
-
-    // Both transports give mu by Sutherland's law from As, Ts (they differ
-    // in the conductivity only, which the particles do not use)
-    const bool sutherlandMu =
-        transport == "sutherland" || transport == "constantPrSutherland";
-    if (!sutherlandMu || thermo != "hConst" || eos != "perfectGas")
-    {
-        FatalIOErrorInFunction(type)
-            << "the frozen gas needs transport sutherland or"
-            << " constantPrSutherland, thermo hConst and equationOfState"
-            << " perfectGas; found " << transport << ", " << thermo << ", "
-            << eos << exit(FatalIOError);
-    }
-
-    const dictionary& mix = thermoDict.subDict("mixture");
-    const scalar W = mix.subDict("specie").get<scalar>("molWeight");
-    const scalar Cp = mix.subDict("thermodynamics").get<scalar>("Cp");
-    As_ = mix.subDict("transport").get<scalar>("As");
-    Ts_ = mix.subDict("transport").get<scalar>("Ts");
-
-    // Universal gas constant in OpenFOAM's units [J/kmol/K]
-    R_ = 1e3*constant::physicoChemical::R.value()/W;
-    if (W <= 0 || Cp <= R_ || As_ <= 0 || Ts_ < 0)
-    {
-        FatalIOErrorInFunction(mix)
-            << "need molWeight > 0, Cp > R (= " << R_ << "), As > 0, Ts >= 0"
-            << exit(FatalIOError);
-    }
-    gamma_ = Cp/(Cp - R_);
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::frozenGas::frozenGas(const fvMesh& mesh, const dictionary& dict)
+Foam::frozenGas::frozenGas
+(
+    const dictionary& dict,
+    const volVectorField& U,
+    const volScalarField& T,
+    const volScalarField& p,
+    const volScalarField& rho,
+    const volScalarField& mu,
+    const volScalarField& a,
+    const scalar gamma
+)
 :
-    mesh_(mesh),
-    gasTime_
-    (
-        mesh.time().timeName
-        (
-            dict.getOrDefault<scalar>("gasTime", mesh.time().startTime().value())
-        )
-    ),
-    gamma_(1.4),
-    R_(287),
-    As_(0),
-    Ts_(0),
+    mesh_(U.mesh()),
+    gasTime_(U.instance()),
+    gamma_(gamma),
     interpolation_
     (
         interpolationTypeNames.getOrDefault
@@ -131,64 +48,36 @@ Foam::frozenGas::frozenGas(const fvMesh& mesh, const dictionary& dict)
             "interpolation", dict, interpolationType::cell
         )
     ),
-    U_(readGasField<volVectorField>("U", dict)),
-    T_(readGasField<volScalarField>("T", dict)),
-    p_(readGasField<volScalarField>("p", dict)),
-    rho_
-    (
-        IOobject("rhoGas", gasTime_, mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-        mesh,
-        dimensionedScalar(dimDensity, Zero)
-    ),
-    mu_
-    (
-        IOobject("muGas", gasTime_, mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-        mesh,
-        dimensionedScalar(dimDynamicViscosity, Zero)
-    ),
-    a_
-    (
-        IOobject("aGas", gasTime_, mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-        mesh,
-        dimensionedScalar(dimVelocity, Zero)
-    ),
+    U_(U),
+    T_(T),
+    p_(p),
+    rho_(rho),
+    mu_(mu),
+    a_(a),
     Omega_
     (
-        IOobject("OmegaGas", gasTime_, mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        IOobject
+        (
+            "OmegaGas", gasTime_, mesh_, IOobject::NO_READ,
+            IOobject::NO_WRITE, false
+        ),
         0.5*fvc::curl(U_)
     )
 {
-    // Check the gas time exists at all (a clearer message than a missing U)
-    readThermo(dict);
-
-    if (gMin(T_.primitiveField()) <= 0 || gMin(p_.primitiveField()) <= 0)
+    if
+    (
+        gMin(T_.primitiveField()) <= 0 || gMin(p_.primitiveField()) <= 0
+     || gMin(rho_.primitiveField()) <= 0
+    )
     {
         FatalIOErrorInFunction(dict)
-            << "gas field T or p of time " << gasTime_
+            << "gas field T, p or rho of time " << gasTime_
             << " is not positive (min T " << gMin(T_.primitiveField())
-            << ", min p " << gMin(p_.primitiveField()) << ")"
-            << exit(FatalIOError);
+            << ", min p " << gMin(p_.primitiveField()) << ", min rho "
+            << gMin(rho_.primitiveField()) << ")" << exit(FatalIOError);
     }
 
-    IOobject rhoIo("rho", gasTime_, mesh, IOobject::MUST_READ, IOobject::NO_WRITE, false);
-    if (rhoIo.typeHeaderOk<volScalarField>(true))
-    {
-        rho_ = volScalarField(rhoIo, mesh);
-    }
-    else
-    {
-        rho_ = p_/(dimensionedScalar("R", dimGasConstant, R_)*T_);
-    }
-
-    forAll(T_, celli)
-    {
-        mu_[celli] = mu(T_[celli]);
-        a_[celli] = sqrt(gamma_*R_*T_[celli]);
-    }
-    mu_.correctBoundaryConditions();
-    a_.correctBoundaryConditions();
-
-    cellStates_.setSize(mesh.nCells());
+    cellStates_.setSize(mesh_.nCells());
     forAll(cellStates_, celli)
     {
         state& s = cellStates_[celli];
@@ -206,14 +95,28 @@ Foam::frozenGas::frozenGas(const fvMesh& mesh, const dictionary& dict)
         OmegaInterp_.reset(new interpolationCellPoint<vector>(Omega_));
         rhoInterp_.reset(new interpolationCellPoint<scalar>(rho_));
         TInterp_.reset(new interpolationCellPoint<scalar>(T_));
+        muInterp_.reset(new interpolationCellPoint<scalar>(mu_));
+        aInterp_.reset(new interpolationCellPoint<scalar>(a_));
     }
 
     Info<< "Frozen gas: time " << gasTime_ << ", gamma " << gamma_
-        << ", R " << R_ << ", interpolation "
-        << interpolationTypeNames[interpolation_] << nl
+        << ", interpolation " << interpolationTypeNames[interpolation_] << nl
         << "    |U| max " << gMax(mag(U_.primitiveField())())
         << ", T " << gMin(T_.primitiveField()) << " .. "
         << gMax(T_.primitiveField()) << " K" << nl << endl;
+}
+
+
+Foam::word Foam::frozenGas::gasTimeName
+(
+    const Time& runTime,
+    const dictionary& dict
+)
+{
+    return runTime.timeName
+    (
+        dict.getOrDefault<scalar>("gasTime", runTime.startTime().value())
+    );
 }
 
 
@@ -236,8 +139,8 @@ Foam::frozenGas::state Foam::frozenGas::stateAt
     s.Omega = OmegaInterp_->interpolate(coordinates, tetIs);
     s.rho = max(rhoInterp_->interpolate(coordinates, tetIs), SMALL);
     s.T = max(TInterp_->interpolate(coordinates, tetIs), SMALL);
-    s.mu = mu(s.T);
-    s.a = sqrt(gamma_*R_*s.T);
+    s.mu = max(muInterp_->interpolate(coordinates, tetIs), SMALL);
+    s.a = max(aInterp_->interpolate(coordinates, tetIs), SMALL);
     return s;
 }
 

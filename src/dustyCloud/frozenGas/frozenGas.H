@@ -17,14 +17,16 @@ Description
     coupled (the particles do not act on the gas; Tsirkunov, Romanyuk &
     Panfilov, ICAS, sect. 6).
 
-    Read once, from the time directory \c gasTime of the particle case
-    (default: the case's start time, where the Allrun puts the gas
-    solution; later restart times hold only the parcels): \c U, \c T, \c p and
-    \c rho (or rho = p/(R T) when \c rho is absent). From
-    constant/thermophysicalProperties of the gas case (sutherland or
-    constantPrSutherland transport, hConst thermo, perfectGas) it derives
-    once per cell everything the parcels need: the viscosity mu (Sutherland), the sound speed
-    a = sqrt(gamma R T) and the gas rotation Omega = 1/2 curl U (eq. 6).
+    Built by the solver from the fields of the time directory \c gasTime of
+    the particle case (default: the case's start time, where the Allrun puts
+    the gas solution; later restart times hold only the parcels), as every
+    OpenFOAM Lagrangian solver hands its gas to the cloud: U, T, p, rho, the
+    viscosity mu and the sound speed a from the gas thermo the solver
+    constructs the standard way (psiThermo of constant/
+    thermophysicalProperties), and its ratio of specific heats gamma. The
+    library itself reads no thermophysical dictionary. It derives the gas
+    rotation Omega = 1/2 curl U (eq. 6) and packs, per cell, everything a
+    parcel step needs.
 
     Values at a parcel are taken from its cell (\c cell) or interpolated
     (\c cellPoint); the per-cell values are packed in one array so a parcel
@@ -91,23 +93,20 @@ private:
         //- Time directory the fields were read from
         word gasTime_;
 
-        //- Ratio of specific heats and gas constant [J/kg/K]
+        //- Ratio of specific heats
         scalar gamma_;
-        scalar R_;
-
-        //- Sutherland coefficients (OpenFOAM form: mu = As sqrt(T)/(1+Ts/T))
-        scalar As_;
-        scalar Ts_;
 
         interpolationType interpolation_;
 
-        //- The fields (kept for interpolation and for post-processing)
-        volVectorField U_;
-        volScalarField T_;
-        volScalarField p_;
-        volScalarField rho_;
-        volScalarField mu_;
-        volScalarField a_;
+        //- The solver's fields
+        const volVectorField& U_;
+        const volScalarField& T_;
+        const volScalarField& p_;
+        const volScalarField& rho_;
+        const volScalarField& mu_;
+        const volScalarField& a_;
+
+        //- Gas rotation 1/2 curl U
         volVectorField Omega_;
 
         //- Per-cell packed states
@@ -118,27 +117,32 @@ private:
         autoPtr<interpolationCellPoint<vector>> OmegaInterp_;
         autoPtr<interpolationCellPoint<scalar>> rhoInterp_;
         autoPtr<interpolationCellPoint<scalar>> TInterp_;
-
-
-    // Private Member Functions
-
-        //- Read a field of the gas time; FatalIOError naming it if missing
-        template<class FieldType>
-        tmp<FieldType> readGasField
-        (
-            const word& name,
-            const dictionary& dict
-        ) const;
-
-        void readThermo(const dictionary& cloudDict);
+        autoPtr<interpolationCellPoint<scalar>> muInterp_;
+        autoPtr<interpolationCellPoint<scalar>> aInterp_;
 
 
 public:
 
     // Constructors
 
-        //- Construct from the mesh and the frozenGas sub-dictionary
-        frozenGas(const fvMesh& mesh, const dictionary& dict);
+        //- Construct from the frozenGas sub-dictionary of the cloud's
+        //  properties (interpolation) and the solver's fields of the gas
+        //  time; the fields must outlive it
+        frozenGas
+        (
+            const dictionary& dict,
+            const volVectorField& U,
+            const volScalarField& T,
+            const volScalarField& p,
+            const volScalarField& rho,
+            const volScalarField& mu,
+            const volScalarField& a,
+            const scalar gamma
+        );
+
+        //- The time directory of the gas: the gasTime entry of dict, by
+        //  default the start time
+        static word gasTimeName(const Time& runTime, const dictionary& dict);
 
 
     // Member Functions
@@ -146,14 +150,7 @@ public:
         const fvMesh& mesh() const { return mesh_; }
         const word& gasTime() const { return gasTime_; }
         scalar gamma() const { return gamma_; }
-        scalar R() const { return R_; }
         interpolationType interpolation() const { return interpolation_; }
-
-        //- Sutherland viscosity at temperature T
-        inline scalar mu(const scalar T) const
-        {
-            return As_*sqrt(T)/(1 + Ts_/T);
-        }
 
         const volVectorField& U() const { return U_; }
         const volScalarField& T() const { return T_; }

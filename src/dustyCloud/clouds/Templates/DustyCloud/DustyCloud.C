@@ -276,20 +276,20 @@ template<class ParcelType>
 Foam::DustyCloud<ParcelType>::DustyCloud
 (
     const word& cloudName,
-    const fvMesh& mesh,
+    const frozenGas& gas,
     const bool newParameters
 )
 :
-    Cloud<ParcelType>(mesh, cloudName, false),
+    Cloud<ParcelType>(gas.mesh(), cloudName, false),
     cloudName_(cloudName),
-    mesh_(mesh),
+    mesh_(gas.mesh()),
     properties_
     (
         IOobject
         (
             cloudName + "Properties",
-            mesh.time().constant(),
-            mesh,
+            gas.mesh().time().constant(),
+            gas.mesh(),
             IOobject::MUST_READ,
             IOobject::NO_WRITE
         )
@@ -299,19 +299,19 @@ Foam::DustyCloud<ParcelType>::DustyCloud
         IOobject
         (
             cloudName + "State",
-            mesh.time().timeName(),
+            gas.mesh().time().timeName(),
             "uniform"/cloud::prefix/cloudName,
-            mesh,
+            gas.mesh(),
             IOobject::READ_IF_PRESENT,
             IOobject::NO_WRITE,
             false
         )
     ),
-    gas_(mesh, properties_.subOrEmptyDict("frozenGas")),
+    gas_(gas),
     functions_(properties_, *this),
     scenario_
     (
-        properties_, functions_.outputOnlyNames(), mesh.time(),
+        properties_, functions_.outputOnlyNames(), gas.mesh().time(),
         gas_.U(), gas_.p(), gas_.T(), gas_.rho()
     ),
     maxCo_(properties_.getOrDefault<scalar>("maxCo", 0.3)),
@@ -329,7 +329,7 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     nLost_(0),
     nWallHits_(0),
     nImpacts_(0),
-    nEscaped_(mesh.boundaryMesh().nNonProcessor(), Zero),
+    nEscaped_(gas.mesh().boundaryMesh().nNonProcessor(), Zero),
     injectedMass_(0),
     injectedEnergy_(0),
     nLostWarnings_(0)

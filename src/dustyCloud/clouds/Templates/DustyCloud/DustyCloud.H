@@ -116,7 +116,8 @@ private:
         //  one file per rank
         localIOdictionary state_;
 
-        frozenGas gas_;
+        //- The solver's frozen gas
+        const frozenGas& gas_;
 
         //- What it samples and writes (written by the const writeFields)
         mutable CloudFunctionList<DustyCloud<ParcelType>> functions_;
@@ -189,13 +190,14 @@ public:
 
     // Constructors
 
-        //- Construct from the mesh; read parcels of the current time if any.
-        //  A restart whose inputs differ from those its state was made with
-        //  stops with the differences named, unless newParameters
+        //- Construct on the solver's frozen gas (which must outlive it);
+        //  read parcels of the current time if any. A restart whose inputs
+        //  differ from those its state was made with stops with the
+        //  differences named, unless newParameters
         DustyCloud
         (
             const word& cloudName,
-            const fvMesh& mesh,
+            const frozenGas& gas,
             const bool newParameters = false
         );
 
