@@ -257,6 +257,8 @@ def _verdict_run(args: argparse.Namespace) -> int:
 COMMANDS: dict[str, Command] = {
     "mesh": Command("write the gmsh mesh of the cylinder case (MSH 2.2 for gmshToFoam)",
                     _mesh_options, forward=_mesh_forward),
+    "body-mesh": Command("write the shock-fitted gmsh mesh of any blunt 2D body (a points or .geo contour)",
+                         _module_options("bodymesh"), _module_run("bodymesh")),
     "gas": Command("gas case steps: check, init, map, summary, grid-study",
                    _gas_options, forward=_gas_forward),
     "particles": Command("particle case steps: import-gas, check, summary",

@@ -14,12 +14,23 @@ so the pressure on the wedge is
     p2/p1 = 1 + 2 gamma/(gamma + 1) (Mn^2 - 1).
 
 Angles are in radians unless a name says ``_deg``.
+
+The blunted-wedge case (``tutorials/bluntedWedge/gas``) takes its references
+from here: ``python -m dustyfoam.oblique verdict [--case DIR]`` reads the gas
+summary (standoff, stagnation pressure) and the wall pressure along the flank,
+writes ``postProcessing/wedgeSummary.json`` and prints the PASS/FAIL line:
+the standoff against Billig's correlation for the nose radius, the
+stagnation pressure against the pitot pressure, and the mean flank pressure
+from 10 nose radii behind the stagnation point to 1 nose radius before the
+outlet against the sharp wedge's oblique-shock pressure for the flank angle
+(the wall's inclination at the widest section, from ``mesh.json``).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 from scipy.optimize import brentq
 
@@ -114,3 +125,142 @@ def wedge_pressure_ratio(mach: float, theta: float, gamma: float = 1.4) -> float
 def _require_supersonic(mach: float) -> None:
     if not mach > 1.0:
         raise ObliqueShockError(f"M = {mach:.4g}: an oblique shock needs a supersonic stream")
+
+
+# --------------------------------------------------------------------------- #
+# The blunted wedge's references and verdict (tutorials/bluntedWedge/gas)
+# --------------------------------------------------------------------------- #
+
+TOLERANCES: dict[str, float] = {"standoff": 0.12, "p_stag": 0.01, "flank": 0.02}
+"""Relative tolerances of the verdict: Billig's correlation (the cylinder case's
+coarse standoff is itself +10 % from it), the pitot pressure, the sharp wedge."""
+
+FLANK_START = 10.0
+"""The flank window starts this many nose radii downstream of the stagnation point ..."""
+FLANK_END_MARGIN = 1.0
+"""... and ends this many nose radii before the outlet."""
+
+
+@dataclass(frozen=True)
+class FlankProfile:
+    """Wall pressure along the body from the stagnation point (x_s: x - x_stag over R_n)."""
+
+    x_s: list[float]
+    p: list[float]
+
+
+def wall_profile(case: Path, time: str) -> FlankProfile:
+    """Wall pressure (the wall cells') of the upper wall, ordered downstream, at ``time``."""
+    import numpy as np
+    from foamlib import FoamFieldFile
+
+    from dustyfoam.gas import _read_label_list, read_boundary
+    from dustyfoam.mesh import read_mesh_record
+
+    record = read_mesh_record(case)
+    wall_name = str(record.get("body", {}).get("wall", "cylinder"))
+    radius = float(record["domain"]["nose_radius"])
+    wall = read_boundary(case / "constant" / "polyMesh" / "boundary")[wall_name]
+    start, nf = int(wall["startFace"]), int(wall["nFaces"])
+    owner = _read_label_list(case / "constant" / "polyMesh" / "owner")[start : start + nf]
+    cf = np.asarray(FoamFieldFile(case / "0" / "C").boundary_field[wall_name]["value"], dtype=float)
+    p = np.asarray(FoamFieldFile(case / time / "p").internal_field, dtype=float)[owner]
+    upper = cf[:, 1] >= 0
+    order = np.argsort(cf[upper, 0])
+    x_s = (cf[upper, 0][order] + radius) / radius
+    return FlankProfile(x_s=[float(v) for v in x_s], p=[float(v) for v in p[upper][order]])
+
+
+def flank_reference(case: Path) -> dict:
+    """The sharp wedge of the flank's inclination at the case's free stream: angle, shock angle, pressure."""
+    from dustyfoam.freestream import read_free_stream
+    from dustyfoam.mesh import read_mesh_record
+
+    fs = read_free_stream(case / "constant" / "caseParameters")
+    theta = math.radians(float(read_mesh_record(case)["body"]["end_inclination_deg"]))
+    shock = ObliqueShock(fs.mach, theta, fs.gamma)
+    return {
+        "theta_deg": math.degrees(theta),
+        "beta_deg": math.degrees(shock.beta),
+        "p_wedge_Pa": fs.pInf * shock.pressure_ratio,
+        "mach_behind": shock.mach_behind,
+    }
+
+
+def wedge_summary(case: Path) -> dict:
+    """The gas summary with the blunted wedge's references, errors and verdict."""
+    import json
+
+    from dustyfoam.mesh import read_mesh_record
+
+    gas = json.loads((case / "postProcessing" / "gasSummary.json").read_text())
+    record = read_mesh_record(case)
+    ref = flank_reference(case)
+    profile = wall_profile(case, gas["time"])
+    end = (float(record["body"]["widest_section"][0]) + float(record["domain"]["nose_radius"])) \
+        / float(record["domain"]["nose_radius"])
+    window = [p for x, p in zip(profile.x_s, profile.p) if FLANK_START <= x <= end - FLANK_END_MARGIN]
+    if not window:
+        raise ValueError(f"{case}: no wall faces {FLANK_START:g} R_n or more from the nose (the flank is too short)")
+    p_flank = sum(window) / len(window)
+    errors = {
+        "standoff": gas["standoff_m"] / gas["standoff_billig_m"] - 1.0,
+        "p_stag": gas["p_stag_Pa"] / gas["p_pitot_Pa"] - 1.0,
+        "flank": p_flank / ref["p_wedge_Pa"] - 1.0,
+    }
+    stations = [x for x in range(1, int(end)) if x <= end - FLANK_END_MARGIN]
+    return {
+        "gas": gas,
+        "nose_radius_m": float(record["domain"]["nose_radius"]),
+        "wedge": ref,
+        "flank_window_R": [FLANK_START, end - FLANK_END_MARGIN],
+        "flank_faces": len(window),
+        "p_flank_Pa": p_flank,
+        "p_flank_spread": (max(window) - min(window)) / ref["p_wedge_Pa"],
+        "flank_profile": {f"{x:g}": _interp(profile, x) / ref["p_wedge_Pa"] for x in stations},
+        "errors": errors,
+        "tolerances": TOLERANCES,
+        "passed": all(abs(errors[k]) <= TOLERANCES[k] for k in TOLERANCES),
+    }
+
+
+def _interp(profile: FlankProfile, x: float) -> float:
+    import numpy as np
+
+    return float(np.interp(x, profile.x_s, profile.p))
+
+
+def verdict_text(summary: dict) -> str:
+    """The PASS/FAIL line of the blunted wedge."""
+    e, t = summary["errors"], summary["tolerances"]
+    lo, hi = summary["flank_window_R"]
+    return (
+        f"{'PASS' if summary['passed'] else 'FAIL'}: bluntedWedge: standoff {100 * e['standoff']:+.2f} % from Billig"
+        f" (tolerance {100 * t['standoff']:g} %), stagnation pressure {100 * e['p_stag']:+.2f} % from pitot"
+        f" (tolerance {100 * t['p_stag']:g} %), flank pressure at {lo:g}-{hi:g} R_n {100 * e['flank']:+.2f} % from"
+        f" the sharp wedge's oblique shock (tolerance {100 * t['flank']:g} %)"
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m dustyfoam.oblique verdict [--case DIR]``: wedgeSummary.json and the verdict line."""
+    import argparse
+    import json
+
+    parser = argparse.ArgumentParser(prog="python -m dustyfoam.oblique",
+                                     description="The blunted wedge's references and verdict.")
+    parser.add_argument("action", choices=("verdict",), help="write postProcessing/wedgeSummary.json, PASS/FAIL")
+    parser.add_argument("--case", "-case", type=Path, default=Path("."), help="the gas case after its summary")
+    args = parser.parse_args(argv)
+    summary = wedge_summary(args.case)
+    (args.case / "postProcessing" / "wedgeSummary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    ref = summary["wedge"]
+    print(f"sharp wedge {ref['theta_deg']:.3f} deg: shock {ref['beta_deg']:.3f} deg, p = {ref['p_wedge_Pa']:.1f} Pa")
+    print("flank p/p_wedge at x - x_stag = n R_n: "
+          + ", ".join(f"{k}: {v:.4f}" for k, v in summary["flank_profile"].items()))
+    print(verdict_text(summary))
+    return 0 if summary["passed"] else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
