@@ -91,6 +91,8 @@ inline void Foam::DustyCloud<ParcelType>::rates
 
     aM = lift_->force(g.rho, g.mu, r, Ur, OmegaR)/mEq;
 
+    // The volume-equivalent sphere's rate k/I_eq; a non-spherical parcel
+    // scales it to its principal axes' rates k/J_i (DustyParcel::move)
     kOmega = torque_->relaxationRate(g.rho, g.mu, r, mag(OmegaR), 0.4*mEq*r*r);
 }
 

@@ -15,6 +15,8 @@ License
 #include "meshTools.H"
 #include "wallPolyPatch.H"
 #include "frozenGas.H"
+#include "particleShape.H"
+#include "rigidBodyRotation.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -36,6 +38,20 @@ bool Foam::DustyParcel<ParcelType>::move
     const polyMesh& mesh = cloud.pMesh();
     const scalar maxCo = cloud.maxCo();
     const label maxSubSteps = cloud.maxSubSteps();
+
+    // A non-sphere's principal moments of inertia per unit mass J (body
+    // frame), and the factors turning the rotational rate of the
+    // volume-equivalent sphere, k/I_eq, into the axes' rates k/J_i
+    vector J(Zero);
+    vector rateFactors(Zero);
+    if (shape_)
+    {
+        J = cloud.shape(p).inertiaPerMass();
+        const scalar IeqPerMass =
+            particleShape(particleShape::shapeType::sphere, rEq_, rEq_, rEq_)
+           .inertiaPerMass().x();
+        rateFactors = cmptDivide(vector::uniform(IeqPerMass), J);
+    }
 
     label nSubSteps = 0;
 
@@ -77,14 +93,24 @@ bool Foam::DustyParcel<ParcelType>::move
         cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
 
         const vector dU0 = k*(gas.U - U_) + aM;
-        const vector dW0 = kOmega*(gas.Omega - omega_);
         const vector Uh = U_ + dU0*(0.5*h)*phi1(0.5*h*k);
-        const vector omegah = omega_ + dW0*(0.5*h)*phi1(0.5*h*kOmega);
+        vector omegah(omega_);
+        if (shape_)
+        {
+            quaternion qh(orientation_);
+            rigidBodyRotation::step
+            (
+                J, kOmega*rateFactors, gas.Omega, omegah, qh, 0.5*h
+            );
+        }
+        else
+        {
+            omegah += kOmega*(gas.Omega - omega_)*(0.5*h)*phi1(0.5*h*kOmega);
+        }
 
         cloud.rates(p, gas, Uh, omegah, k, aM, kOmega);
 
         const vector dU = k*(gas.U - U_) + aM;
-        const vector dW = kOmega*(gas.Omega - omega_);
 
         // Exact displacement over h, constrained for a reduced-D mesh
         vector s = U_*h + dU*(h*h)*phi2(h*k);
@@ -121,19 +147,22 @@ bool Foam::DustyParcel<ParcelType>::move
             p.stepFraction() = sf0 + t/trackTime;
         }
 
-        // Rotation vector: integral of omega over t (a sphere's
-        // orientation is of no consequence: skipped)
-        const vector theta =
-            shape_ ? omega_*t + dW*(t*t)*phi2(t*kOmega) : vector::zero;
-        const scalar magTheta = mag(theta);
-        if (magTheta > VSMALL)
+        // Spin and orientation over t: Euler's equations for a non-sphere,
+        // the scalar exponential step for a sphere (whose orientation is of
+        // no consequence: not turned)
+        if (shape_)
         {
-            orientation_ = quaternion(theta/magTheta, magTheta)*orientation_;
-            orientation_.normalize();
+            rigidBodyRotation::step
+            (
+                J, kOmega*rateFactors, gas.Omega, omega_, orientation_, t
+            );
+        }
+        else
+        {
+            omega_ += kOmega*(gas.Omega - omega_)*t*phi1(t*kOmega);
         }
 
         U_ += dU*t*phi1(t*k);
-        omega_ += dW*t*phi1(t*kOmega);
 
         p.hitFace(s, cloud, td);
     }

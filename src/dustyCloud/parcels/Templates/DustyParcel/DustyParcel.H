@@ -28,7 +28,23 @@ Description
     omega|) of the volume-equivalent sphere (doc/model-readings.md sect. 7). Each
     sub-step is integrated exactly for rates frozen at the predicted mid-step
     state (exponential midpoint rule): second order in the step and stable,
-    bounded and exact in the limit for steps far beyond the response time.
+    bounded and exact in the limit for steps far beyond the response time
+    (doc/derivations.md sect. 2).
+
+    A non-spherical parcel (shape not sphere) rotates as a rigid body with
+    its own principal moments of inertia J_i, computed from the shape's
+    half-axes (particleShape, no stored field): Euler's equations with the
+    gyroscopic term and the gas torque of eq. (6) in the body frame,
+    \f[
+        J \dot{\omega}_b + \omega_b \times (J \omega_b)
+          = k (\Omega_b - \omega_b)
+    \f]
+    (the torque coefficient k that of the volume-equivalent sphere, so the
+    axes' rates are k_omega I_eq/J_i), the orientation by quaternion
+    (rigidBodyRotation, doc/derivations.md sect. 7): without torque the
+    kinetic energy and the world-frame angular momentum are conserved to
+    round-off. A sphere keeps the scalar exponential step above and its
+    orientation is not turned (it is of no consequence).
 
     Only the tracking displacement is constrained to the plane of a 2D mesh;
     the out-of-plane velocity and all of the spin are kept. A sub-step
@@ -86,7 +102,8 @@ protected:
         //- Velocity [m/s] (3D also on a 2D mesh)
         vector U_;
 
-        //- Angular velocity [rad/s], world frame
+        //- Angular velocity [rad/s], world frame (the body frame's is
+        //  orientation_.invTransform(omega_))
         vector omega_;
 
         //- Orientation: rotation from the body frame to the world frame
