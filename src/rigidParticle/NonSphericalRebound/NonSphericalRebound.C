@@ -138,6 +138,296 @@ inline void advance
     s.displacement += dt*V;
 }
 
+//- Separated for good: moving away (Vn > 0), and the centre clears the
+//  bounding sphere before the lowest point can sink to it.  The lowest
+//  point sinks at most at omegaMax*Rb (|Omega| <= |L|/J_min in free
+//  flight) and never below Rb, so over tau >= 0
+//    gap(tau) >= z + Vn tau - min(Rb, sigma + omegaMax Rb tau),
+//  whose minimum is at tau* = (Rb - sigma)/(omegaMax Rb)
+inline bool leftForGood
+(
+    const flightState& s,
+    const scalar gap,
+    const scalar Vn,
+    const vector& V,
+    const scalar omegaMax,
+    const scalar Rb
+)
+{
+    const scalar sinkRate = omegaMax*Rb;
+    if (sinkRate <= SMALL*mag(V) || s.z >= Rb)
+    {
+        return true;
+    }
+    const scalar sigma = s.z - gap;
+    const scalar tauStar = (Rb - sigma)/sinkRate;
+    return gap >= 0 && s.z + Vn*tauStar >= Rb;
+}
+
+
+//- Locate a touch within the step of length dt from s0 that ended below
+//  the wall (f = gap - target < 0 at its end): Newton on the step length
+//  (the gap's rate is the lowest point's normal velocity), safeguarded by
+//  the bracket [lo, hi] with a bisection where Newton leaves it.  Leaves
+//  s at the touch; returns the number of steps taken
+label locateTouch
+(
+    const particleShape& shape,
+    const flightState& s0,
+    const scalar dt,
+    scalar f,
+    const scalar target,
+    const scalar eps,
+    const scalar Vn,
+    const vector& invJm,
+    const vector& n,
+    const vector& V,
+    flightState& s
+)
+{
+    label nSteps = 0;
+    scalar lo = 0, hi = dt;
+    scalar tau = dt;
+    for (label iter = 0; iter < 100; ++iter)
+    {
+        const vector Omega(cmul(invJm, s.Lb));
+        const vector x(shape.supportPoint(-s.nb));
+        const scalar rate = Vn + (x & (s.nb ^ Omega));
+
+        scalar next = (rate < 0) ? tau - f/rate : -1;
+        if (!(next > lo && next < hi))
+        {
+            next = 0.5*(lo + hi);
+        }
+        tau = next;
+        s = s0;
+        advance(s, tau, invJm, n, V);
+        ++nSteps;
+        f = s.z - shape.supportDistance(-s.nb) - target;
+        if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
+        {
+            break;
+        }
+        if (f > 0)
+        {
+            lo = tau;
+        }
+        else
+        {
+            hi = tau;
+        }
+    }
+    return nSteps;
+}
+
+
+//- Velocity change of the contact point r per velocity change x of the
+//  centre (eq. 3 with eq. 1), per unit mass: K x = x + (J^-1 (r x x)) x r
+inline vector contactMobility
+(
+    const vector& r,
+    const vector& invJm,
+    const vector& x
+)
+{
+    return x + (cmul(invJm, r ^ x) ^ r);
+}
+
+
+//- Eqs. (3)-(5) of one contact with friction in the tangent basis (t1, t2)
+//  of the wall (t1 along the contact point's tangential velocity): the
+//  normal change s of the centre velocity and its tangential change
+//  (T1, T2)
+struct contactEquations
+{
+    vector t1, t2;
+    scalar Knn, Knt1, Knt2, K11, K12, K22, Ktn1, Ktn2, g1, g2;
+    scalar dvc, Cf, magVc;
+
+    contactEquations
+    (
+        const vector& r,
+        const vector& nb,
+        const vector& invJm,
+        const vector& Vc,
+        const scalar vn,
+        const scalar magVc,
+        const vector& Kn,
+        const scalar Knn,
+        const scalar dvc,
+        const scalar Cf
+    )
+    :
+        Knn(Knn),
+        dvc(dvc),
+        Cf(Cf),
+        magVc(magVc)
+    {
+        const vector Vct(Vc - vn*nb);
+        t1 = Vct;
+        if (magSqr(t1) <= sqr(1e-12*magVc))
+        {
+            // Any direction normal to nb
+            const direction iMin =
+                (mag(nb.x()) < mag(nb.y()))
+              ? (mag(nb.x()) < mag(nb.z()) ? 0 : 2)
+              : (mag(nb.y()) < mag(nb.z()) ? 1 : 2);
+            vector e(Zero);
+            e[iMin] = 1;
+            t1 = e - (e & nb)*nb;
+        }
+        t1 /= mag(t1);
+        t2 = nb ^ t1;
+
+        const vector Kt1(contactMobility(r, invJm, t1));
+        const vector Kt2(contactMobility(r, invJm, t2));
+        Knt1 = nb & Kt1;
+        Knt2 = nb & Kt2;
+        K11 = t1 & Kt1;
+        K12 = t1 & Kt2;
+        K22 = t2 & Kt2;
+        Ktn1 = t1 & Kn;
+        Ktn2 = t2 & Kn;
+        g1 = t1 & Vct;
+        g2 = t2 & Vct;
+    }
+
+    //- Tangential change (T1, T2) for a given normal change s: eq. (5)
+    //  tangential, linear in T for given s.  False if singular
+    bool tangential(const scalar s, scalar& T1, scalar& T2) const
+    {
+        const scalar lambda = Cf*s/magVc;
+        const scalar M11 = 1 + 0.5*lambda*K11;
+        const scalar M12 = 0.5*lambda*K12;
+        const scalar M22 = 1 + 0.5*lambda*K22;
+        const scalar r1 = -lambda*(g1 + 0.5*Ktn1*s);
+        const scalar r2 = -lambda*(g2 + 0.5*Ktn2*s);
+        const scalar det = M11*M22 - M12*M12;
+        if (mag(det) < 1e-14)
+        {
+            return false;
+        }
+        T1 = (M22*r1 - M12*r2)/det;
+        T2 = (M11*r2 - M12*r1)/det;
+        return true;
+    }
+
+    //- Normal change from eq. (5) normal given the tangential change
+    scalar normal(const scalar T1, const scalar T2) const
+    {
+        return (dvc - Knt1*T1 - Knt2*T2)/Knn;
+    }
+
+    //- Residual f(s) = Knn s + Knt.T(s) - dv_c (sets T1, T2)
+    scalar residual(const scalar x, scalar& T1, scalar& T2) const
+    {
+        tangential(x, T1, T2);
+        return Knn*x + Knt1*T1 + Knt2*T2 - dvc;
+    }
+
+    //- Successive substitution s <- G(s) from the frictionless value,
+    //  accelerated by the secant method on G(s) - s (the same fixed point;
+    //  superlinear instead of linear convergence).  True if converged
+    bool substitution
+    (
+        const scalar tolerance,
+        const label maxIterations,
+        scalar& s,
+        scalar& T1,
+        scalar& T2,
+        label& nIterations
+    ) const
+    {
+        s = dvc/Knn;
+        scalar sPrev = s, gPrev = 0;
+        bool havePrev = false;
+        for (label iter = 1; iter <= maxIterations; ++iter)
+        {
+            nIterations = iter;
+            if (!tangential(s, T1, T2))
+            {
+                break;
+            }
+            const scalar g = normal(T1, T2) - s;    // G(s) - s
+            if (mag(g) <= tolerance*mag(s))
+            {
+                return true;
+            }
+            scalar sNext = s + g;                   // plain substitution
+            if (havePrev && g != gPrev)
+            {
+                const scalar secant = s - g*(s - sPrev)/(g - gPrev);
+                if (secant > 0)
+                {
+                    sNext = secant;
+                }
+            }
+            sPrev = s;
+            gPrev = g;
+            havePrev = true;
+            s = sNext;
+        }
+        return false;
+    }
+
+    //- The root with s > 0: the residual is -dv_c < 0 at s = 0 and grows
+    //  like the Schur complement of K (> 0) for large s, so a pushing,
+    //  dissipative impulse is bracketed: regula falsi (Illinois) on it.
+    //  True if converged
+    bool regulaFalsi
+    (
+        const scalar tolerance,
+        const label maxIterations,
+        scalar& s,
+        scalar& T1,
+        scalar& T2,
+        label& nIterations
+    ) const
+    {
+        scalar lo = 0, fLo = -dvc;
+        scalar hi = dvc/Knn, fHi = residual(hi, T1, T2);
+        for (label k = 0; k < 200 && !(fHi > 0); ++k)
+        {
+            lo = hi;
+            fLo = fHi;
+            hi *= 2;
+            fHi = residual(hi, T1, T2);
+        }
+
+        bool converged = false;
+        label side = 0;
+        for (label iter = 1; iter <= 4*maxIterations && fHi > 0; ++iter)
+        {
+            ++nIterations;
+            const scalar x = (lo*fHi - hi*fLo)/(fHi - fLo);
+            const scalar f = residual(x, T1, T2);
+            s = x;
+            if (mag(f) <= tolerance*dvc || (hi - lo) <= tolerance*x)
+            {
+                converged = true;
+                break;
+            }
+            if (f < 0)
+            {
+                lo = x;
+                fLo = f;
+                if (side == 1) fHi *= 0.5;
+                side = 1;
+            }
+            else
+            {
+                hi = x;
+                fHi = f;
+                if (side == -1) fLo *= 0.5;
+                side = -1;
+            }
+        }
+        tangential(s, T1, T2);
+        return converged;
+    }
+};
+
+
 //- Read a scalar entry and check its range; FatalIOError names the entry
 //  and the allowed range
 scalar readChecked
@@ -278,14 +568,7 @@ bool Foam::NonSphericalRebound::contact
     const scalar an = normalRestitution(magVc, -vn);
     const scalar Cf = frictionCoefficient(r, Vb);
 
-    // Velocity change of the contact point per velocity change of the
-    // centre (eq. 3 with eq. 1), per unit mass: K x = x + (J^-1 (r x x)) x r
-    auto K = [&r, &invJm](const vector& x) -> vector
-    {
-        return x + (cmul(invJm, r ^ x) ^ r);
-    };
-
-    const vector Kn(K(nb));
+    const vector Kn(contactMobility(r, invJm, nb));
     const scalar Knn = nb & Kn;
 
     // Eq. (5), normal: dv_c = -(1 + a_n) v_c^-
@@ -300,154 +583,28 @@ bool Foam::NonSphericalRebound::contact
     }
     else
     {
-        // Tangent basis: t1 along the contact point's tangential velocity
-        const vector Vct(Vc - vn*nb);
-        vector t1(Vct);
-        if (magSqr(t1) <= sqr(1e-12*magVc))
-        {
-            // Any direction normal to nb
-            const direction iMin =
-                (mag(nb.x()) < mag(nb.y()))
-              ? (mag(nb.x()) < mag(nb.z()) ? 0 : 2)
-              : (mag(nb.y()) < mag(nb.z()) ? 1 : 2);
-            vector e(Zero);
-            e[iMin] = 1;
-            t1 = e - (e & nb)*nb;
-        }
-        t1 /= mag(t1);
-        const vector t2(nb ^ t1);
+        const contactEquations eqs
+        (
+            r, nb, invJm, Vc, vn, magVc, Kn, Knn, dvc, Cf
+        );
 
-        const vector Kt1(K(t1));
-        const vector Kt2(K(t2));
-        const scalar Knt1 = nb & Kt1;
-        const scalar Knt2 = nb & Kt2;
-        const scalar K11 = t1 & Kt1;
-        const scalar K12 = t1 & Kt2;
-        const scalar K22 = t2 & Kt2;
-        const scalar Ktn1 = t1 & Kn;
-        const scalar Ktn2 = t2 & Kn;
-        const scalar g1 = t1 & Vct;
-        const scalar g2 = t2 & Vct;
-
-        // Tangential change (T1, T2) of the centre velocity for a given
-        // normal change s: eq. (5) tangential, linear in T for given s
-        scalar T1 = 0, T2 = 0;
-        auto tangential = [&](const scalar s) -> bool
-        {
-            const scalar lambda = Cf*s/magVc;
-            const scalar M11 = 1 + 0.5*lambda*K11;
-            const scalar M12 = 0.5*lambda*K12;
-            const scalar M22 = 1 + 0.5*lambda*K22;
-            const scalar r1 = -lambda*(g1 + 0.5*Ktn1*s);
-            const scalar r2 = -lambda*(g2 + 0.5*Ktn2*s);
-            const scalar det = M11*M22 - M12*M12;
-            if (mag(det) < 1e-14)
-            {
-                return false;
-            }
-            T1 = (M22*r1 - M12*r2)/det;
-            T2 = (M11*r2 - M12*r1)/det;
-            return true;
-        };
-
-        // Normal change s from eq. (5) normal given the tangential change
-        auto normal = [&]() -> scalar
-        {
-            return (dvc - Knt1*T1 - Knt2*T2)/Knn;
-        };
-
-        // Successive substitution s <- G(s) from the frictionless value,
-        // accelerated by the secant method on G(s) - s (the same fixed
-        // point; superlinear instead of linear convergence)
-        scalar s = dvc/Knn;
-        converged = false;
-        {
-            scalar sPrev = s, gPrev = 0;
-            bool havePrev = false;
-            for (label iter = 1; iter <= maxIterations_; ++iter)
-            {
-                nIterations = iter;
-                if (!tangential(s))
-                {
-                    break;
-                }
-                const scalar g = normal() - s;      // G(s) - s
-                if (mag(g) <= tolerance_*mag(s))
-                {
-                    converged = true;
-                    break;
-                }
-                scalar sNext = s + g;               // plain substitution
-                if (havePrev && g != gPrev)
-                {
-                    const scalar secant = s - g*(s - sPrev)/(g - gPrev);
-                    if (secant > 0)
-                    {
-                        sNext = secant;
-                    }
-                }
-                sPrev = s;
-                gPrev = g;
-                havePrev = true;
-                s = sNext;
-            }
-        }
+        scalar s = 0, T1 = 0, T2 = 0;
+        converged = eqs.substitution
+        (
+            tolerance_, maxIterations_, s, T1, T2, nIterations
+        );
 
         // Where substitution does not contract (or lands on s <= 0, a
-        // pulling wall): the residual f(s) = Knn s + Knt.T(s) - dv_c is
-        // -dv_c < 0 at s = 0 and grows like the Schur complement of K
-        // (> 0) for large s, so a root with s > 0 (a pushing, dissipative
-        // impulse) is bracketed: regula falsi (Illinois) on it
+        // pulling wall): the root with s > 0 by regula falsi
         if (!converged || !(s > 0))
         {
-            auto residual = [&](const scalar x) -> scalar
-            {
-                tangential(x);
-                return Knn*x + Knt1*T1 + Knt2*T2 - dvc;
-            };
-
-            scalar lo = 0, fLo = -dvc;
-            scalar hi = dvc/Knn, fHi = residual(hi);
-            for (label k = 0; k < 200 && !(fHi > 0); ++k)
-            {
-                lo = hi;
-                fLo = fHi;
-                hi *= 2;
-                fHi = residual(hi);
-            }
-
-            converged = false;
-            label side = 0;
-            for (label iter = 1; iter <= 4*maxIterations_ && fHi > 0; ++iter)
-            {
-                ++nIterations;
-                const scalar x = (lo*fHi - hi*fLo)/(fHi - fLo);
-                const scalar f = residual(x);
-                s = x;
-                if (mag(f) <= tolerance_*dvc || (hi - lo) <= tolerance_*x)
-                {
-                    converged = true;
-                    break;
-                }
-                if (f < 0)
-                {
-                    lo = x;
-                    fLo = f;
-                    if (side == 1) fHi *= 0.5;
-                    side = 1;
-                }
-                else
-                {
-                    hi = x;
-                    fHi = f;
-                    if (side == -1) fLo *= 0.5;
-                    side = -1;
-                }
-            }
-            tangential(s);
+            converged = eqs.regulaFalsi
+            (
+                tolerance_, maxIterations_, s, T1, T2, nIterations
+            );
         }
 
-        dV = s*nb + T1*t1 + T2*t2;
+        dV = s*nb + T1*eqs.t1 + T2*eqs.t2;
     }
 
     // Eq. (1): dV_p = S/m, dL = r x S (per unit mass)
@@ -455,6 +612,30 @@ bool Foam::NonSphericalRebound::contact
     Lb += (r ^ dV);
 
     return true;
+}
+
+
+Foam::scalar Foam::NonSphericalRebound::flightStep
+(
+    const vector& Lb,
+    const scalar gap,
+    const scalar Vn,
+    const vector& invJm,
+    const scalar omegaMax,
+    const scalar Rb
+) const
+{
+    // The rate bound: |Omega| now with a 20% margin for its change over
+    // the step, at most |L|/J_min, times the bounding radius
+    const scalar omegaBound = min(omegaMax, 1.2*mag(cmul(invJm, Lb)));
+    const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
+    const scalar dtMin = minStepFraction_*Rb/approachBound;
+    scalar dt = max(max(gap, 0)/approachBound, dtMin);
+    if (omegaBound > 0)
+    {
+        dt = min(dt, maxStepAngle_/omegaBound);
+    }
+    return dt;
 }
 
 
@@ -530,28 +711,11 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             }
         }
 
-        // Separated for good: moving away, and the centre clears the
-        // bounding sphere before the lowest point can sink to it.  The
-        // lowest point sinks at most at omegaMax*Rb (|Omega| <= |L|/J_min in
-        // free flight) and never below Rb, so over tau >= 0
-        //   gap(tau) >= z + Vn tau - min(Rb, sigma + omegaMax Rb tau),
-        // whose minimum is at tau* = (Rb - sigma)/(omegaMax Rb)
         const scalar Vn = n & V;
-        if (Vn > 0)
+        if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
         {
-            const scalar sinkRate = omegaMax*Rb;
-            if (sinkRate <= SMALL*mag(V) || s.z >= Rb)
-            {
-                result.separated = true;
-                break;
-            }
-            const scalar sigma = s.z - gap;
-            const scalar tauStar = (Rb - sigma)/sinkRate;
-            if (gap >= 0 && s.z + Vn*tauStar >= Rb)
-            {
-                result.separated = true;
-                break;
-            }
+            result.separated = true;
+            break;
         }
         if (Vn <= 0 && omegaMax*Rb <= VSMALL)
         {
@@ -566,20 +730,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         }
         ++result.nFlightSteps;
 
-        // Step: no longer than the lowest point needs to reach the wall
-        // (conservative advancement), within [dtMin, dtMax]
-        // (the rate bound: |Omega| now with a 20% margin for its change
-        // over the step, at most |L|/J_min, times the bounding radius)
-        const scalar omegaBound =
-            min(omegaMax, 1.2*mag(cmul(invJm, s.Lb)));
-        const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
-        const scalar dtMin = minStepFraction_*Rb/approachBound;
-        scalar dt = max(max(gap, 0)/approachBound, dtMin);
-        if (omegaBound > 0)
-        {
-            dt = min(dt, maxStepAngle_/omegaBound);
-        }
-
+        const scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
         const flightState s0(s);
         advance(s, dt, invJm, n, V);
 
@@ -590,42 +741,12 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         const scalar gapNew = s.z - shape.supportDistance(-s.nb);
         if (gapNew < floor - eps)
         {
-            // Newton on the step length (the gap's rate is the lowest
-            // point's normal velocity), safeguarded by the bracket [lo, hi]
-            // with a bisection where Newton leaves it
             const scalar target = floor - 0.75*eps;
-            scalar lo = 0, hi = dt;
-            scalar tau = dt;
-            scalar f = gapNew - target;
-            for (label iter = 0; iter < 100; ++iter)
-            {
-                const vector Omega(cmul(invJm, s.Lb));
-                const vector x(shape.supportPoint(-s.nb));
-                const scalar rate = Vn + (x & (s.nb ^ Omega));
-
-                scalar next = (rate < 0) ? tau - f/rate : -1;
-                if (!(next > lo && next < hi))
-                {
-                    next = 0.5*(lo + hi);
-                }
-                tau = next;
-                s = s0;
-                advance(s, tau, invJm, n, V);
-                ++result.nRootSteps;
-                f = s.z - shape.supportDistance(-s.nb) - target;
-                if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
-                {
-                    break;
-                }
-                if (f > 0)
-                {
-                    lo = tau;
-                }
-                else
-                {
-                    hi = tau;
-                }
-            }
+            result.nRootSteps += locateTouch
+            (
+                shape, s0, dt, gapNew - target, target, eps, Vn, invJm, n,
+                V, s
+            );
         }
     }
 

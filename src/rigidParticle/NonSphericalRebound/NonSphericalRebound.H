@@ -229,6 +229,22 @@ private:
             bool& converged
         ) const;
 
+        //- Free-flight step: no longer than the lowest point needs to
+        //  reach the wall (conservative advancement), within [dtMin,
+        //  dtMax] (see Description).  Lb: angular momentum per unit mass
+        //  (body frame), gap: height of the lowest point, Vn: normal
+        //  velocity of the centre, omegaMax = |L|/J_min, Rb: bounding
+        //  radius
+        scalar flightStep
+        (
+            const vector& Lb,
+            const scalar gap,
+            const scalar Vn,
+            const vector& invJm,
+            const scalar omegaMax,
+            const scalar Rb
+        ) const;
+
 
 public:
 

@@ -1,0 +1,266 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+\*---------------------------------------------------------------------------*/
+
+#include "reboundSampler.H"
+#include "randomOrientation.H"
+#include "streamSeed.H"
+#include "mathematicalConstants.H"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+using Foam::constant::mathematical::pi;
+
+// * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+constexpr Foam::label Foam::reboundSampler::nAngleBins;
+
+const Foam::scalar Foam::reboundSampler::ratioRange = 1.2;
+
+
+// * * * * * * * * * * * * * * * Tally Operators  * * * * * * * * * * * * * //
+
+void Foam::reboundSampler::sums::operator+=(const sums& b)
+{
+    V += b.V; v += b.v; u += b.u; w += b.w;
+    V2 += b.V2; v2 += b.v2; u2 += b.u2;
+    energyRatio += b.energyRatio; spin += b.spin;
+    contacts += b.contacts;
+    n += b.n; nUnseparated += b.nUnseparated;
+    nUnconverged += b.nUnconverged;
+}
+
+
+Foam::reboundSampler::histograms::histograms
+(
+    const label nContactBins,
+    const label nVelocityBins
+)
+:
+    angles(nAngleBins*nAngleBins, 0),
+    contacts(nContactBins, 0),
+    V(nVelocityBins, 0),
+    v(nVelocityBins, 0),
+    u(nVelocityBins, 0)
+{}
+
+
+void Foam::reboundSampler::histograms::operator+=(const histograms& h)
+{
+    auto add = [](std::vector<int64_t>& a, const std::vector<int64_t>& b)
+    {
+        for (size_t i = 0; i < a.size(); ++i) a[i] += b[i];
+    };
+    add(angles, h.angles);
+    add(contacts, h.contacts);
+    add(V, h.V);
+    add(v, h.v);
+    add(u, h.u);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::reboundSampler::reboundSampler(const dictionary& dict)
+:
+    speed_(dict.get<scalar>("speed")),
+    omega_(dict.getOrDefault<vector>("omega", Zero)),
+    alpha1_(dict.get<scalarList>("alpha1")),
+    nTrials_(dict.get<label>("nTrials")),
+    seed_(dict.getOrDefault<label>("seed", 1)),
+    rho_(dict.getOrDefault<scalar>("density", 2650)),
+    blockSize_(dict.getOrDefault<label>("blockSize", 16384)),
+    binWidth_(dict.getOrDefault<scalar>("binWidth", 0.01)),
+    population_(dict.subDict("population")),
+    model_(dict.subOrEmptyDict("rebound")),
+    shapes_(population_.shapeTypes()),
+    nContactBins_(model_.maxContacts() + 1),
+    nVelocityBins_(label(std::ceil(2*ratioRange/binWidth_))),
+    sums_(),
+    histograms_(),
+    seconds_(0)
+{
+    check(dict);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::reboundSampler::check(const dictionary& dict) const
+{
+    if (!(speed_ > 0) || nTrials_ < 1 || blockSize_ < 1 || !(binWidth_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries out of range: speed " << speed_ << " (> 0), nTrials "
+            << nTrials_ << " (>= 1), blockSize " << blockSize_
+            << " (>= 1), binWidth " << binWidth_ << " (> 0)"
+            << exit(FatalIOError);
+    }
+    for (const scalar a : alpha1_)
+    {
+        if (!(a > 0 && a <= 90))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'alpha1' has " << a << "; allowed: 0 < alpha1 <= 90"
+                << " [deg]" << exit(FatalIOError);
+        }
+    }
+}
+
+
+inline Foam::label Foam::reboundSampler::velocityBin(const scalar x) const
+{
+    return min
+    (
+        max(label((x + ratioRange)/binWidth_), label(0)),
+        nVelocityBins_ - 1
+    );
+}
+
+
+void Foam::reboundSampler::sampleBlock
+(
+    const label blockI,
+    sums& b,
+    histograms& h
+) const
+{
+    const label runI = blockI/nBlocksPerRun();
+    const label inRunI = blockI % nBlocksPerRun();
+    const label angleI = runI/nShapes();
+    const particleShape::shapeType type = shapes_[runI % nShapes()];
+    const label nHere = min(blockSize_, nTrials_ - inRunI*blockSize_);
+
+    Random rnd(streamSeed(seed_, runI, inRunI));
+
+    const scalar alpha = alpha1_[angleI]*pi/180;
+    const vector U0(speed_*Foam::cos(alpha), -speed_*Foam::sin(alpha), 0);
+    const vector n(0, 1, 0);
+    const scalar dAngle = pi/nAngleBins;
+
+    for (label trial = 0; trial < nHere; ++trial)
+    {
+        const particleShape shape(population_.sample(type, rnd));
+        quaternion q(uniformRandomOrientation(rnd));
+        vector U(U0);
+        vector omega(omega_);
+        const reboundResult r = model_.rebound(shape, rho_, U, omega, q, n);
+
+        const scalar magU = mag(U);
+        const scalar Vr = magU/speed_;
+        const scalar ur = U.x()/speed_;
+        const scalar vr = U.y()/speed_;
+        const scalar wr = U.z()/speed_;
+
+        ++b.n;
+        b.V += Vr; b.v += vr; b.u += ur; b.w += wr;
+        b.V2 += Vr*Vr; b.v2 += vr*vr; b.u2 += ur*ur;
+        b.energyRatio += r.kineticEnergyAfter/r.kineticEnergyBefore;
+        b.spin += mag(omega)*shape.a()/speed_;
+        b.contacts += r.nContacts;
+        if (!r.separated) ++b.nUnseparated;
+        if (!r.converged) ++b.nUnconverged;
+
+        ++h.contacts[min(r.nContacts, nContactBins_ - 1)];
+        ++h.V[velocityBin(Vr)];
+        ++h.v[velocityBin(vr)];
+        ++h.u[velocityBin(ur)];
+
+        if (magU > 0)
+        {
+            const scalar alpha2 = std::atan2(max(U.y(), 0), U.x());
+            const scalar beta2 = std::asin(min(max(U.z()/magU, -1), 1));
+            const label i = min(label(alpha2/dAngle), nAngleBins - 1);
+            const label j = min
+            (
+                max(label((beta2 + 0.5*pi)/dAngle), label(0)),
+                nAngleBins - 1
+            );
+            ++h.angles[i*nAngleBins + j];
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::reboundSampler::run(label nThreads)
+{
+    if (nThreads <= 0)
+    {
+        nThreads = max(label(std::thread::hardware_concurrency()), 1);
+    }
+
+    const label nRuns = nAngles()*nShapes();
+    const histograms empty(nContactBins_, nVelocityBins_);
+
+    // Sums per block; histograms per thread and run
+    std::vector<sums> blockSums(nBlocks());
+    std::vector<std::vector<histograms>> threadHists
+    (
+        nThreads, std::vector<histograms>(nRuns, empty)
+    );
+    std::atomic<label> nextBlock(0);
+
+    auto worker = [&](const label threadI)
+    {
+        for (label blockI = nextBlock++; blockI < nBlocks(); blockI = nextBlock++)
+        {
+            sampleBlock
+            (
+                blockI,
+                blockSums[blockI],
+                threadHists[threadI][blockI/nBlocksPerRun()]
+            );
+        }
+    };
+
+    const auto start = std::chrono::steady_clock::now();
+    {
+        std::vector<std::thread> pool;
+        for (label t = 0; t < nThreads; ++t)
+        {
+            pool.emplace_back(worker, t);
+        }
+        for (std::thread& t : pool)
+        {
+            t.join();
+        }
+    }
+    seconds_ = std::chrono::duration<scalar>
+    (
+        std::chrono::steady_clock::now() - start
+    ).count();
+
+    // Reduce: histograms over threads, sums in block order
+    histograms_.assign(nRuns, empty);
+    for (const std::vector<histograms>& th : threadHists)
+    {
+        for (label runI = 0; runI < nRuns; ++runI)
+        {
+            histograms_[runI] += th[runI];
+        }
+    }
+    sums_.assign(nRuns, sums());
+    for (label blockI = 0; blockI < nBlocks(); ++blockI)
+    {
+        sums_[blockI/nBlocksPerRun()] += blockSums[blockI];
+    }
+
+    return nThreads;
+}
+
+
+// ************************************************************************* //
