@@ -1,4 +1,4 @@
-"""libparticleCollision: the rough-sphere collision kernel (eqs. 13-15).
+"""roughSphereCollision (librigidParticle): the rough-sphere collision kernel (eqs. 13-15).
 
 Runs ``Test-particleCollision`` (tests/unit/Test-particleCollision): its own
 self-checks on random unequal pairs must pass, and the pairs it writes must

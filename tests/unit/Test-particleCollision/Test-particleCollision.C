@@ -12,7 +12,7 @@ Application
     Test-particleCollision
 
 Description
-    Unit test of libparticleCollision (roughSphereCollision, eqs. 13-15).
+    Unit test of roughSphereCollision (librigidParticle, eqs. 13-15).
 
     Without options: self-checks on random pairs of unequal spheres, exit
     code 1 on any failure:
