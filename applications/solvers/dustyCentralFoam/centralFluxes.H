@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    Kurganov-Tadmor fluxes of the current state (the first half of
+    rhoCentralFoam's iteration): directed reconstruction of rho, rhoU, e,
+    1/psi and c onto the faces, the one-sided wave speeds, and the convective
+    fluxes of mass, momentum (with pressure) and energy, as in Kurganov &
+    Tadmor (2000) and Greenshields et al. (2010). The fields are those of
+    rhoCentralFoam's createFields.H; the face fields declared here live for
+    one stage.
+
+\*---------------------------------------------------------------------------*/
+
+surfaceScalarField rho_pos(interpolate(rho, pos));
+surfaceScalarField rho_neg(interpolate(rho, neg));
+
+surfaceVectorField rhoU_pos(interpolate(rhoU, pos, U.name()));
+surfaceVectorField rhoU_neg(interpolate(rhoU, neg, U.name()));
+
+volScalarField rPsi("rPsi", 1.0/psi);
+surfaceScalarField rPsi_pos(interpolate(rPsi, pos, T.name()));
+surfaceScalarField rPsi_neg(interpolate(rPsi, neg, T.name()));
+
+surfaceScalarField e_pos(interpolate(e, pos, T.name()));
+surfaceScalarField e_neg(interpolate(e, neg, T.name()));
+
+surfaceVectorField U_pos("U_pos", rhoU_pos/rho_pos);
+surfaceVectorField U_neg("U_neg", rhoU_neg/rho_neg);
+
+surfaceScalarField p_pos("p_pos", rho_pos*rPsi_pos);
+surfaceScalarField p_neg("p_neg", rho_neg*rPsi_neg);
+
+// Face-normal volume fluxes of each side (unoriented: the sign is in pos/neg)
+surfaceScalarField phiv_pos("phiv_pos", U_pos & mesh.Sf());
+phiv_pos.setOriented(false);
+surfaceScalarField phiv_neg("phiv_neg", U_neg & mesh.Sf());
+phiv_neg.setOriented(false);
+
+volScalarField c("c", sqrt(thermo.Cp()/thermo.Cv()*rPsi));
+surfaceScalarField cSf_pos
+(
+    "cSf_pos",
+    interpolate(c, pos, T.name())*mesh.magSf()
+);
+surfaceScalarField cSf_neg
+(
+    "cSf_neg",
+    interpolate(c, neg, T.name())*mesh.magSf()
+);
+
+// One-sided local speeds of propagation
+surfaceScalarField ap
+(
+    "ap",
+    max(max(phiv_pos + cSf_pos, phiv_neg + cSf_neg), v_zero)
+);
+surfaceScalarField am
+(
+    "am",
+    min(min(phiv_pos - cSf_pos, phiv_neg - cSf_neg), v_zero)
+);
+
+surfaceScalarField a_pos("a_pos", ap/(ap - am));
+surfaceScalarField amaxSf("amaxSf", max(mag(am), mag(ap)));
+surfaceScalarField aSf("aSf", am*a_pos);
+
+if (fluxScheme == "Tadmor")
+{
+    aSf = -0.5*amaxSf;
+    a_pos = 0.5;
+}
+
+surfaceScalarField a_neg("a_neg", 1.0 - a_pos);
+
+phiv_pos *= a_pos;
+phiv_neg *= a_neg;
+
+surfaceScalarField aphiv_pos("aphiv_pos", phiv_pos - aSf);
+surfaceScalarField aphiv_neg("aphiv_neg", phiv_neg + aSf);
+
+// The largest one-sided fluxes: the local time step's wave speed
+amaxSf = max(mag(aphiv_pos), mag(aphiv_neg));
+
+// ************************************************************************* //

@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    One stage of dustyCentralFoam: q = q^n - alpha dt R(q_previous stage)
+    for rho, rhoU and rhoE, with the viscous and heat-conduction
+    corrections implicit and scaled by alpha. The ddt terms measure from the
+    old-time level q^n (the time index changes once per step, so oldTime()
+    is q^n in every stage); the fluxes are those of centralFluxes.H.
+
+\*---------------------------------------------------------------------------*/
+
+{
+    const dimensionedScalar alpha("alpha", dimless, stageCoeffs[stagei]);
+
+    phi = aphiv_pos*rho_pos + aphiv_neg*rho_neg;
+
+    surfaceVectorField phiU(aphiv_pos*rhoU_pos + aphiv_neg*rhoU_neg);
+    phiU.setOriented(true);   // reassembled from the pos and neg parts
+
+    surfaceVectorField phiUp(phiU + (a_pos*p_pos + a_neg*p_neg)*mesh.Sf());
+
+    surfaceScalarField phiEp
+    (
+        "phiEp",
+        aphiv_pos*(rho_pos*(e_pos + 0.5*magSqr(U_pos)) + p_pos)
+      + aphiv_neg*(rho_neg*(e_neg + 0.5*magSqr(U_neg)) + p_neg)
+      + aSf*p_pos - aSf*p_neg
+    );
+
+    const volScalarField muEff("muEff", turbulence->muEff());
+    const volTensorField tauMC("tauMC", muEff*dev2(Foam::T(fvc::grad(U))));
+
+    // Density
+    solve(fvm::ddt(rho) + alpha*fvc::div(phi));
+
+    // Momentum: convection, then the implicit viscous correction
+    solve(fvm::ddt(rhoU) + alpha*fvc::div(phiUp));
+
+    U.ref() = rhoU()/rho();
+    U.correctBoundaryConditions();
+    rhoU.boundaryFieldRef() == rho.boundaryField()*U.boundaryField();
+
+    if (!inviscid)
+    {
+        solve
+        (
+            fvm::ddt(rho, U) - fvc::ddt(rho, U)
+          - alpha*fvm::laplacian(muEff, U)
+          - alpha*fvc::div(tauMC)
+        );
+        rhoU = rho*U;
+    }
+
+    // Energy: convection and viscous work, then implicit conduction
+    const surfaceScalarField sigmaDotU
+    (
+        "sigmaDotU",
+        (
+            fvc::interpolate(muEff)*mesh.magSf()*fvc::snGrad(U)
+          + fvc::dotInterpolate(mesh.Sf(), tauMC)
+        )
+      & (a_pos*U_pos + a_neg*U_neg)
+    );
+
+    solve
+    (
+        fvm::ddt(rhoE)
+      + alpha*fvc::div(phiEp)
+      - alpha*fvc::div(sigmaDotU)
+    );
+
+    e = rhoE/rho - 0.5*magSqr(U);
+    e.correctBoundaryConditions();
+    thermo.correct();
+    rhoE.boundaryFieldRef() ==
+        rho.boundaryField()*(e.boundaryField() + 0.5*magSqr(U.boundaryField()));
+
+    if (!inviscid)
+    {
+        solve
+        (
+            fvm::ddt(rho, e) - fvc::ddt(rho, e)
+          - alpha*fvm::laplacian(turbulence->alphaEff(), e)
+        );
+        thermo.correct();
+        rhoE = rho*(e + 0.5*magSqr(U));
+    }
+
+    p.ref() = rho()/psi();
+    p.correctBoundaryConditions();
+    rho.boundaryFieldRef() == psi.boundaryField()*p.boundaryField();
+}
+
+// ************************************************************************* //
