@@ -17,7 +17,7 @@ from foamlib import FoamFieldFile
 from scipy.spatial import cKDTree
 
 from dustyfoam.freestream import read_free_stream
-from dustyfoam.gas import latest_time
+from dustyfoam.gas import latest_time, solver_log
 from dustyfoam.gascase import ensure_gas_case
 
 GAS = "cylinderM3/gas"
@@ -85,7 +85,7 @@ def test_coarse_answer_kept(coarse_gas_case: Path) -> None:
 
 @pytest.mark.slow
 def test_solver_log_has_progress_lines(coarse_gas_case: Path) -> None:
-    log = (coarse_gas_case / "log.rhoCentralFoam").read_text()
+    log = solver_log(coarse_gas_case).read_text()
     lines = [line for line in log.splitlines() if line.startswith("solutionChange: iteration")]
     assert len(lines) >= 5
     assert any("iterations left" in line for line in lines)

@@ -11,13 +11,14 @@ shock.
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
 
 from dustyfoam import gascase
-from dustyfoam.gas import GasCaseError, check_source, grid_study, richardson
+from dustyfoam.gas import GasCaseError, check_source, grid_study, richardson, solver_log
 from dustyfoam.gascase import GasCacheError, ensure_gas_case, entry_name
 
 GAS = "cylinderM3/gas"
@@ -134,6 +135,45 @@ def test_cold_allrun_option_and_unknown_option(case_copy) -> None:
     assert "unknown option '-hot'" in proc.stderr
 
 
+# --- the time integration per level (system/levelControls)
+
+
+def test_level_controls_cover_every_level(project_dir: Path) -> None:
+    """Every mesh level has its Courant number and stage coefficients; medium and finer the RK3 polynomial."""
+    from dustyfoam.mesh import LEVELS
+
+    controls = project_dir / "tutorials" / GAS / "system" / "levelControls"
+
+    def value(entry: str) -> str:
+        return subprocess.run(
+            ["foamDictionary", str(controls), "-entry", entry, "-value"], check=True, capture_output=True, text=True
+        ).stdout.strip()
+
+    for level in LEVELS:
+        co = float(value(f"{level}/maxCo"))
+        coeffs = [float(c) for c in value(f"{level}/multiStage/coeffs").strip("()").split()]
+        assert coeffs[-1] == 1.0 and 0 < co <= 1, level
+        if level in ("xcoarse", "coarse"):
+            assert coeffs == [1.0] and co == 0.2, level  # stock rhoCentralFoam, as before
+        else:
+            assert coeffs == pytest.approx([1 / 3, 1 / 2, 1], abs=1e-6), level
+
+
+def test_bad_stage_coefficients_refused(tmp_path: Path) -> None:
+    """dustyCentralFoam names the entry and the rule (FatalIOError) for decreasing coefficients."""
+    source = ensure_gas_case("xcoarse")
+    case = tmp_path / "case"
+    shutil.copytree(source, case, symlinks=True)  # with its mesh and fields
+    subprocess.run(
+        ["foamDictionary", "system/fvSolution", "-entry", "multiStage/coeffs", "-set", "(0.5 0.3 1)"],
+        cwd=case, check=True, capture_output=True,
+    )
+    proc = subprocess.run(["dustyCentralFoam"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert "entry 'coeffs'" in out and "fvSolution" in out and "increase" in out
+
+
 # --- grid-study arithmetic
 
 
@@ -158,7 +198,7 @@ def test_grid_study_needs_one_ratio() -> None:
 
 @pytest.fixture(scope="module")
 def medium_case() -> Path:
-    return ensure_gas_case("medium", parallel=True)
+    return ensure_gas_case("medium")
 
 
 @pytest.mark.slow
@@ -171,14 +211,15 @@ def test_medium_converges(medium_case: Path) -> None:
     assert 6.1e-3 <= s["standoff_m"] <= 6.8e-3
     assert s["p_stag_Pa"] == pytest.approx(s["p_pitot_Pa"], rel=0.005)
     assert s["q_stag_W_m2"] < 0
-    log = (medium_case / "log.rhoCentralFoam").read_text()
+    log = solver_log(medium_case).read_text()
     assert "steady state reached" in log
+    assert "multiStage: 3 stage(s)" in log  # levelControls: the Runge-Kutta update on medium
 
 
 @pytest.mark.slow
 @pytest.mark.finegas
 def test_sequenced_medium_agrees_with_cold_medium(medium_case: Path) -> None:
-    cold = summary(ensure_gas_case("medium", parallel=True, cold=True))
+    cold = summary(ensure_gas_case("medium", cold=True))
     seq = summary(medium_case)
     assert cold["start"] == "billig"
     for key in ("standoff_m", "p_stag_Pa", "cd", "q_stag_W_m2"):
