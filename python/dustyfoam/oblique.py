@@ -21,9 +21,11 @@ summary (standoff, stagnation pressure) and the wall pressure along the flank,
 writes ``postProcessing/wedgeSummary.json`` and prints the PASS/FAIL line:
 the standoff against Billig's correlation for the nose radius, the
 stagnation pressure against the pitot pressure, and the mean flank pressure
-from 10 nose radii behind the stagnation point to 1 nose radius before the
+from 20 nose radii behind the stagnation point to 1 nose radius before the
 outlet against the sharp wedge's oblique-shock pressure for the flank angle
-(the wall's inclination at the widest section, from ``mesh.json``).
+(the wall's inclination at the widest section, from ``mesh.json``). The
+summary has the wall pressure over the sharp wedge's at every nose radius
+along the body (``flank_profile``): how the blunt nose's excess decays.
 """
 
 from __future__ import annotations
@@ -135,8 +137,10 @@ TOLERANCES: dict[str, float] = {"standoff": 0.12, "p_stag": 0.01, "flank": 0.02}
 """Relative tolerances of the verdict: Billig's correlation (the cylinder case's
 coarse standoff is itself +10 % from it), the pitot pressure, the sharp wedge."""
 
-FLANK_START = 10.0
-"""The flank window starts this many nose radii downstream of the stagnation point ..."""
+FLANK_START = 20.0
+"""The flank window starts this many nose radii downstream of the stagnation point
+(far along the flank: the blunt nose's excess over the sharp wedge decays about
+like 1/x, from 8 % at 5 R_n to 3 % at 10 R_n on the 15 deg wedge) ..."""
 FLANK_END_MARGIN = 1.0
 """... and ends this many nose radii before the outlet."""
 

@@ -7,7 +7,7 @@
 
 R = 0.01;               // nose radius [m]
 theta = 15*Pi/180;      // flank half-angle [rad]
-L = 14*R;               // base from the nose centre [m]
+L = 30*R;               // base from the nose centre [m]
 
 yEnd = R*Cos(theta) + (L + R*Sin(theta))*Tan(theta);
 
