@@ -103,9 +103,11 @@ def foam_set(case: Path, dict_path: str, entry: str, value: str) -> None:
     sh(["foamDictionary", dict_path, "-entry", entry, "-set", value], case)
 
 
-def timed(args: list[str], cwd: Path, log: Path) -> tuple[float, float, int]:
-    """Run, return (CPU s, wall s, max RSS kB) of the process from wait4."""
+def timed(args: list[str], cwd: Path, log: Path, lib: Path | None = None) -> tuple[float, float, int]:
+    """Run, return (CPU s, wall s, max RSS kB) of the process from wait4 (lib: libraries first)."""
     env = dict(os.environ, PWD=str(cwd))
+    if lib is not None:
+        env["LD_LIBRARY_PATH"] = f"{lib}:{env.get('LD_LIBRARY_PATH', '')}"
     start = time.perf_counter()
     with open(log, "w") as out:
         proc = subprocess.Popen(SINGLE_CORE + args, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, env=env)
@@ -301,8 +303,9 @@ def parse_dusty_log(log: Path, r: Run) -> None:
 
 
 class Bench:
-    def __init__(self, gas: Path) -> None:
+    def __init__(self, gas: Path, baseline: Path | None = None) -> None:
         self.gas = gas
+        self.baseline = baseline  # bin/ and lib/ of an earlier build: the solver "dusty-full-baseline"
         self.gas_time = P.time_dirs(gas)[-1]
         self.runs: list[Run] = []
 
@@ -320,7 +323,11 @@ class Bench:
             parse_stock_log(case / "log.stock", r)
         else:
             make_dusty(case, self.gas, r, solver.split("-")[1], seed)
-            r.cpu_s, r.wall_s, r.max_rss_kB = timed(["dustyParcelFoam"], case, case / "log.dustyParcelFoam")
+            app, lib = "dustyParcelFoam", None
+            if solver.endswith("-baseline"):
+                assert self.baseline is not None
+                app, lib = str(self.baseline / "bin" / "dustyParcelFoam"), self.baseline / "lib"
+            r.cpu_s, r.wall_s, r.max_rss_kB = timed([app], case, case / "log.dustyParcelFoam", lib)
             parse_dusty_log(case / "log.dustyParcelFoam", r)
         print(
             f"  {name}: cpu {r.cpu_s:.2f} s wall {r.wall_s:.2f} s, {r.steps} steps, "
@@ -380,19 +387,30 @@ def part_a(
     return out
 
 
-def part_b(b: Bench, n: int, dt: float, end: float) -> dict[str, object]:
-    """CPU per parcel-step: (CPU of the run - CPU of a 1-step run) / parcel-steps after step 1."""
+def part_b(b: Bench, n: int, dt: float, end: float, repeat: int = 1) -> dict[str, object]:
+    """CPU per parcel-step: (CPU of the run - CPU of a 1-step run) / parcel-steps after step 1.
+
+    With repeat > 1 the solvers take turns, each measured that many times; the
+    least CPU of the runs counts (the others are load of the shared machine).
+    """
     out: dict[str, object] = {}
+    solvers = ["stock", "dusty-full", "dusty-comparable"]
+    if b.baseline is not None:
+        solvers.insert(2, "dusty-full-baseline")
     for d in (1e-6, 10e-6):
-        for s in ("stock", "dusty-full", "dusty-comparable"):
-            print(f"(b) {s} d = {d * 1e6:g} um", flush=True)
-            one = b.run(s, d, n, dt, dt, tag="b1-", write=False)
-            full = b.run(s, d, n, dt, end, tag="b-", write=False)
-            ps = full.parcel_steps - n
-            cost = (full.cpu_s - one.cpu_s) / ps
-            out[f"{s}/{d * 1e6:g}"] = dict(n=n, dt=dt, steps=full.steps, parcel_steps=ps,
-                                          cpu_s=full.cpu_s - one.cpu_s, us_per_ps=cost * 1e6,
-                                          ps_per_s=1 / cost, wall_s=full.wall_s)
+        costs: dict[str, list[float]] = {s: [] for s in solvers}
+        for _ in range(repeat):
+            for s in solvers:
+                print(f"(b) {s} d = {d * 1e6:g} um", flush=True)
+                one = b.run(s, d, n, dt, dt, tag="b1-", write=False)
+                full = b.run(s, d, n, dt, end, tag="b-", write=False)
+                ps = full.parcel_steps - n
+                costs[s].append((full.cpu_s - one.cpu_s) / ps)
+                cost = min(costs[s])
+                out[f"{s}/{d * 1e6:g}"] = dict(n=n, dt=dt, steps=full.steps, parcel_steps=ps,
+                                              cpu_s=cost * ps, us_per_ps=cost * 1e6,
+                                              ps_per_s=1 / cost, wall_s=full.wall_s,
+                                              us_per_ps_runs=[c * 1e6 for c in costs[s]])
     return out
 
 
@@ -594,6 +612,10 @@ def main(argv: list[str] | None = None) -> int:
     g.add_argument("--full", action="store_true", help="the README's figures")
     ap.add_argument("--replot", type=Path, help="only redraw the plots from a results JSON")
     ap.add_argument("--parts", default="b,cd,conv,a", help="comma list of b, cd, conv, a")
+    ap.add_argument("--baseline", type=Path,
+                    help="(b) also time this earlier build (a folder with bin/ and lib/) as dusty-full-baseline")
+    ap.add_argument("--repeat", type=int, default=1, help="(b) runs per solver, taking turns; the least CPU counts")
+    ap.add_argument("--parcels", type=int, help="(b) parcels (default 20000 --full, 2000 --quick)")
     args = ap.parse_args(argv)
     if args.replot:
         plots(json.loads(args.replot.read_text()))
@@ -602,13 +624,13 @@ def main(argv: list[str] | None = None) -> int:
     full = args.full
     gas = ensure_gas_case("coarse")
     WORK.mkdir(parents=True, exist_ok=True)
-    b = Bench(gas)
+    b = Bench(gas, args.baseline.resolve() if args.baseline else None)
     dt, end = 1e-6, 1.5e-4
     parts = set(args.parts.split(","))
     res: dict[str, dict[str, object]] = {}
     t0 = time.time()
     if "b" in parts:
-        res["b"] = part_b(b, 20000 if full else 2000, dt, end)
+        res["b"] = part_b(b, args.parcels or (20000 if full else 2000), dt, end, args.repeat)
     if "cd" in parts:
         res["cd"] = part_cd(b, [10**4, 10**5, 10**6] if full else [10**4, 10**5], dt)
     if "conv" in parts:
@@ -624,7 +646,8 @@ def main(argv: list[str] | None = None) -> int:
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT_DIR,
                             capture_output=True, text=True).stdout.strip()
     meta = dict(date=time.strftime("%Y-%m-%d %H:%M"), commit=commit, cores=os.cpu_count(),
-                load=os.getloadavg(), mode="full" if full else "quick", elapsed_s=time.time() - t0)
+                load=os.getloadavg(), mode="full" if full else "quick", elapsed_s=time.time() - t0,
+                baseline=str(args.baseline) if args.baseline else None, repeat=args.repeat)
     print_tables(res)
     if "a" in res:
         print("\nCPU to reach L2 <= 2%:")
@@ -632,7 +655,12 @@ def main(argv: list[str] | None = None) -> int:
             t = v["cpu_to_2pct"]  # type: ignore[index]
             print(f"  {key} um: N {t['n']}, dt {t['dt']:g}: CPU {t['cpu_s']:.2f} s, loop CPU {t['loop_cpu_s']:.2f} s")
     out = HERE / ("results.json" if full else "results-quick.json")
-    out.write_text(json.dumps(dict(meta=meta, **res), indent=1) + "\n")
+    # a run of some parts keeps the other parts of the file, each with its own meta
+    prev = json.loads(out.read_text()) if out.exists() else {}
+    kept = {k: v for k, v in prev.items() if k in ("a", "b", "cd", "conv") and k not in res}
+    part_meta = {k: prev.get("meta_parts", {}).get(k, prev.get("meta")) for k in kept}
+    part_meta.update({k: meta for k in res})
+    out.write_text(json.dumps(dict(meta=meta, meta_parts=part_meta, **kept, **res), indent=1) + "\n")
     plots(res, "" if full else "-quick")
     print(f"\n{meta}\nresults: {out}")
     return 0

@@ -54,7 +54,8 @@ Foam::scalar Foam::liftModels::magnus::Comega
         (
             0.45
           + (2*gammaOmega - 0.45)
-           *exp(-0.075*pow(gammaOmega, 0.4)*pow(Re, 0.7))
+           // gamma^0.4 Re^0.7 by one exp and two logs (not two pow's)
+           *exp(-0.075*exp(0.4*log(gammaOmega) + 0.7*log(Re)))
         )/gammaOmega;
 
     return 0.375*Chat;

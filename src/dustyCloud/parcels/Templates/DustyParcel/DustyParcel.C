@@ -53,6 +53,19 @@ bool Foam::DustyParcel<ParcelType>::move
         rateFactors = cmptDivide(vector::uniform(IeqPerMass), J);
     }
 
+    // Rates of the motion (see DustyParcel.H): those of the previous
+    // sub-step's mid-step state serve as the predictor's, so each sub-step
+    // evaluates the rates once; re-evaluated at the start state at the first
+    // sub-step and after a wall interaction changed the velocity
+    scalar k = 0, kOmega = 0;
+    vector aM(Zero);
+    bool haveRates = false;
+
+    // The 2D mesh's correction of the position's drift out of the mesh
+    // centre plane (round-off only: the displacement is in the plane),
+    // once per step
+    vector deviation(p.deviationFromMeshCentre());
+
     label nSubSteps = 0;
 
     while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
@@ -87,10 +100,15 @@ bool Foam::DustyParcel<ParcelType>::move
           : fg.stateAt(p.coordinates(), p.currentTetIndices(), celli)
         );
 
-        // Exponential midpoint: rates at the state predicted at h/2
-        scalar k, kOmega;
-        vector aM;
-        cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
+        // Exponential midpoint: rates at the state predicted at h/2. The
+        // predictor needs its rates to first order only: the previous
+        // sub-step's, O(h) away, keep the step second order (doc/derivations.md
+        // sect. 2)
+        if (!haveRates)
+        {
+            cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
+            haveRates = true;
+        }
 
         const vector dU0 = k*(gas.U - U_) + aM;
         const vector Uh = U_ + dU0*(0.5*h)*phi1(0.5*h*k);
@@ -115,7 +133,8 @@ bool Foam::DustyParcel<ParcelType>::move
         // Exact displacement over h, constrained for a reduced-D mesh
         vector s = U_*h + dU*(h*h)*phi2(h*k);
         meshTools::constrainDirection(mesh, mesh.solutionD(), s);
-        s -= p.deviationFromMeshCentre();
+        s -= deviation;
+        deviation = Zero;
 
         const scalar sf0 = p.stepFraction();
         const scalar remaining = p.trackToFace(s, h/trackTime);
@@ -164,7 +183,14 @@ bool Foam::DustyParcel<ParcelType>::move
 
         U_ += dU*t*phi1(t*k);
 
+        const vector U1(U_);
         p.hitFace(s, cloud, td);
+        if (U_ != U1)
+        {
+            // A wall interaction: the rates of before the impact are not a
+            // predictor for after it
+            haveRates = false;
+        }
     }
 
     return td.keepParticle;
