@@ -196,6 +196,13 @@ def test_open_geo_loop(tmp_path: Path) -> None:
         read_contour(geo)
 
 
+def test_unreadable_geo(tmp_path: Path) -> None:
+    geo = tmp_path / "bad.geo"
+    geo.write_text("Point(1) = {0, 0;\n")
+    with pytest.raises(BodyError, match="gmsh cannot read it"):
+        read_contour(geo)
+
+
 def test_cli_refuses_by_name(tmp_path: Path) -> None:
     (tmp_path / "constant").mkdir()
     (tmp_path / "constant" / "caseParameters").write_text(PARAMS.read_text())

@@ -178,7 +178,10 @@ def read_geo(path: Path, samples: int = 400) -> np.ndarray:
     gmsh.initialize(["-noenv"], readConfigFiles=False)
     try:
         gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.open(str(path))
+        try:
+            gmsh.open(str(path))
+        except Exception as err:  # gmsh raises a bare Exception with its parser's message
+            raise BodyError(f"{path}: gmsh cannot read it: {err}") from None
         curves = [tag for _, tag in gmsh.model.getEntities(1)]
         if not curves:
             raise BodyError(f"too few points: {path} has no curves")
