@@ -125,6 +125,104 @@ def read_contacts(directory: Path | str) -> dict[tuple[float, str], dict[int, fl
     return out
 
 
+STAT_COLUMNS: tuple[str, ...] = (
+    "mean_V", "mean_v", "mean_u", "mean_w", "mean_energy_ratio", "mean_spin", "mean_contacts",
+)
+"""The per-shape means compared by ``compare_statistics``."""
+
+ALPHA2_BIN_DEG = 10
+"""Width of the alpha2 bins of the distributions compared by ``compare_statistics``."""
+
+MAX_CONTACTS_BIN = 6
+"""Rebounds with this many contacts or more share the last contacts bin."""
+
+
+def run_statistics(directory: Path | str) -> dict[str, dict[str, object]]:
+    """Per-shape results of one run, keyed ``"<alpha1>/<shape>"``.
+
+    Each entry: ``N``, ``means`` (the ``STAT_COLUMNS``), ``contacts`` (fractions
+    with 1, 2, ..., ``MAX_CONTACTS_BIN`` or more contacts) and ``alpha2``
+    (fractions in bins of ``ALPHA2_BIN_DEG``)."""
+    rows = read_summary(directory)
+    contacts = read_contacts(directory)
+    out: dict[str, dict[str, object]] = {}
+    for a in angles(rows):
+        ind = read_indicatrix2d(directory, a)
+        for r in rows:
+            if r.shape not in SHAPES or not math.isclose(r.alpha1_deg, a):
+                continue
+            values = {"mean_V": r.mean_V, "mean_v": r.mean_v, "mean_u": r.mean_u,
+                      "mean_contacts": r.mean_contacts, **r.extra}
+            c = np.zeros(MAX_CONTACTS_BIN)
+            for k, frac in contacts.get((a, r.shape), {}).items():
+                c[min(max(k, 1), MAX_CONTACTS_BIN) - 1] += frac
+            a2, F = ind[r.shape]
+            binned = np.bincount((a2 // ALPHA2_BIN_DEG).astype(int), weights=F * math.radians(1.0),
+                                 minlength=180 // ALPHA2_BIN_DEG)
+            out[f"{a:g}/{r.shape}"] = {
+                "N": r.N, "means": [float(values[k]) for k in STAT_COLUMNS],
+                "contacts": c.tolist(), "alpha2": binned.tolist(),
+            }
+    return out
+
+
+def reference_statistics(directories: list[Path]) -> dict[str, dict[str, object]]:
+    """Pooled results of independent runs (different seeds, the same N): the
+    mean of their means, ``sd`` the standard deviation of one run's mean
+    (from the spread between the runs), ``N`` the pooled number of trials."""
+    runs = [run_statistics(d) for d in directories]
+    out: dict[str, dict[str, object]] = {}
+    for key in runs[0]:
+        means = np.array([r[key]["means"] for r in runs])
+        out[key] = {
+            "N": int(sum(int(r[key]["N"]) for r in runs)),  # type: ignore[call-overload]
+            "N_run": int(runs[0][key]["N"]),  # type: ignore[call-overload]
+            "means": means.mean(axis=0).tolist(),
+            "sd": means.std(axis=0, ddof=1).tolist(),
+            "contacts": np.mean([r[key]["contacts"] for r in runs], axis=0).tolist(),
+            "alpha2": np.mean([r[key]["alpha2"] for r in runs], axis=0).tolist(),
+        }
+    return out
+
+
+def compare_statistics(reference: dict[str, dict[str, object]], run: dict[str, dict[str, object]],
+                       z_max: float = 5.0, p_min: float = 1e-6) -> tuple[list[str], dict[str, float]]:
+    """Differences of ``run`` from ``reference`` beyond their statistical errors.
+
+    Means: |difference| <= ``z_max`` standard errors of the difference (each
+    run's error scaled from the reference's spread between runs as N^-1/2).
+    Distributions (contacts, alpha2 bins): the two-sample chi-square test of
+    the counts, p-value >= ``p_min``. Returns the failures and the largest
+    z and the smallest p-value found."""
+    from scipy.stats import chi2
+
+    failures: list[str] = []
+    worst = {"z": 0.0, "p": 1.0}
+    for key, ref in reference.items():
+        new = run[key]
+        n_ref, n_new, n_run = float(ref["N"]), float(new["N"]), float(ref["N_run"])  # type: ignore[arg-type]
+        for col, m_ref, sd, m_new in zip(STAT_COLUMNS, ref["means"], ref["sd"], new["means"]):  # type: ignore[call-overload]
+            # (a floor for deterministic rows, the sphere's, given to 6 digits)
+            se = max(sd * math.sqrt(n_run / n_ref + n_run / n_new), 1e-6 * abs(m_ref), 1e-12)
+            z = abs(m_new - m_ref) / se
+            worst["z"] = max(worst["z"], z)
+            if z > z_max:
+                failures.append(f"{key} {col}: {m_new:.6g} against {m_ref:.6g} ({z:.1f} standard errors)")
+        for name in ("contacts", "alpha2"):
+            a = np.asarray(ref[name]) * n_ref
+            b = np.asarray(new[name]) * n_new
+            used = (a + b) > 0
+            if used.sum() < 2:
+                continue
+            stat = float(np.sum((a[used] * math.sqrt(n_new / n_ref) - b[used] * math.sqrt(n_ref / n_new)) ** 2
+                                / (a[used] + b[used])))
+            p = float(chi2.sf(stat, int(used.sum()) - 1))
+            worst["p"] = min(worst["p"], p)
+            if p < p_min:
+                failures.append(f"{key} {name}: chi-square {stat:.1f} on {used.sum() - 1} dof, p = {p:.2g}")
+    return failures, worst
+
+
 def combine(indicatrices: dict[str, tuple[FloatArray, FloatArray]], shapes: tuple[str, ...]) -> tuple[FloatArray, FloatArray]:
     """Equal-parts mixture of the given shapes' F(alpha2)."""
     present = [s for s in shapes if s in indicatrices]

@@ -138,12 +138,54 @@ inline void advance
     s.displacement += dt*V;
 }
 
-//- Separated for good: moving away (Vn > 0), and the centre clears the
-//  bounding sphere before the lowest point can sink to it.  The lowest
-//  point sinks at most at omegaMax*Rb (|Omega| <= |L|/J_min in free
-//  flight) and never below Rb, so over tau >= 0
-//    gap(tau) >= z + Vn tau - min(Rb, sigma + omegaMax Rb tau),
-//  whose minimum is at tau* = (Rb - sigma)/(omegaMax Rb)
+//- Largest |Omega| = |J^-1 L| the torque-free motion can reach: the
+//  maximum of sum_i y_i/J_i^2 over y_i = L_i^2 >= 0 with the conserved
+//  sum_i y_i = |L|^2 and sum_i y_i/J_i = 2 E_rot, a linear programme whose
+//  optimum is at a vertex (two non-zero y_i); never above |L|/J_min.
+//  A margin of 1e-9 covers the round-off of the conserved quantities
+inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
+{
+    const scalar L2 = magSqr(Lb);
+    const scalar twoE = Lb & cmul(invJm, Lb);
+    scalar best = 0;
+    for (direction i = 0; i < 3; ++i)
+    {
+        for (direction j = i + 1; j < 3; ++j)
+        {
+            // y_i + y_j = L2, y_i/J_i + y_j/J_j = twoE
+            const scalar d = invJm[i] - invJm[j];
+            const scalar yi =
+                mag(d) > SMALL*invJm[i]
+              ? (twoE - invJm[j]*L2)/d
+              : 0.5*L2;
+            const scalar yj = L2 - yi;
+            if (yi >= -1e-9*L2 && yj >= -1e-9*L2)
+            {
+                best = max
+                (
+                    best,
+                    max(yi, 0)*sqr(invJm[i]) + max(yj, 0)*sqr(invJm[j])
+                );
+            }
+        }
+    }
+    return min
+    (
+        (1 + 1e-9)*Foam::sqrt(best),
+        Foam::sqrt(L2)*cmptMax(invJm)
+    );
+}
+
+
+//- Separated for good: moving away (Vn > 0) with the lowest point above
+//  the wall, and it can never reach the wall again.  The support distance
+//  sigma (the centre's height over the lowest point) changes at
+//  d sigma/dt = Omega . (x_s x d) <= omegaMax sqrt(Rb^2 - sigma^2), x_s
+//  the support point, d its direction, |x_s| <= Rb, so with
+//  sigma = Rb sin(phi) the angle phi grows at most at omegaMax:
+//    gap(tau) >= z + Vn tau - Rb sin(min(phi0 + omegaMax tau, pi/2)).
+//  Its minimum over tau >= 0 is at tau = 0 when Vn >= omegaMax Rb
+//  cos(phi0), otherwise where cos(phi0 + omegaMax tau) = Vn/(omegaMax Rb)
 inline bool leftForGood
 (
     const flightState& s,
@@ -159,9 +201,28 @@ inline bool leftForGood
     {
         return true;
     }
+    if (gap < 0)
+    {
+        return false;
+    }
     const scalar sigma = s.z - gap;
-    const scalar tauStar = (Rb - sigma)/sinkRate;
-    return gap >= 0 && s.z + Vn*tauStar >= Rb;
+    if (s.z + Vn*(Rb - sigma)/sinkRate >= Rb)
+    {
+        // Enough with the looser linear bound sigma0 + omegaMax Rb tau
+        return true;
+    }
+    const scalar sinPhi0 = min(sigma/Rb, 1);
+    const scalar cosPhi0 = Foam::sqrt(1 - sqr(sinPhi0));
+    const scalar c = Vn/sinkRate;
+    if (c >= cosPhi0)
+    {
+        return true;
+    }
+    const scalar phiMin = std::acos(c);
+    return
+        s.z + Vn*(phiMin - std::asin(sinPhi0))/omegaMax
+      - Rb*Foam::sqrt(1 - sqr(c))
+     >= 0;
 }
 
 
@@ -626,7 +687,7 @@ Foam::scalar Foam::NonSphericalRebound::flightStep
 ) const
 {
     // The rate bound: |Omega| now with a 20% margin for its change over
-    // the step, at most |L|/J_min, times the bounding radius
+    // the step, at most omegaMax, times the bounding radius
     const scalar omegaBound = min(omegaMax, 1.2*mag(cmul(invJm, Lb)));
     const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
     const scalar dtMin = minStepFraction_*Rb/approachBound;
@@ -656,7 +717,6 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     const vector n(wallNormal/mag(wallNormal));
     const vector& Jm = shape.inertiaPerMass();
     const vector invJm(1/Jm.x(), 1/Jm.y(), 1/Jm.z());
-    const scalar Jmin = cmptMin(Jm);
     const scalar Rb = shape.boundingRadius();
     const scalar mass = shape.mass(rho);
     const scalar eps = contactTolerance_*Rb;
@@ -674,7 +734,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     result.kineticEnergyBefore =
         mass*specificKineticEnergy(V, s.Lb, invJm);
 
-    scalar omegaMax = mag(s.Lb)/Jmin;
+    scalar omegaMax = maxAngularSpeed(s.Lb, invJm);
 
     for (;;)
     {
@@ -700,7 +760,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 ++result.nContacts;
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
-                omegaMax = mag(s.Lb)/Jmin;
+                omegaMax = maxAngularSpeed(s.Lb, invJm);
 
                 if (result.nContacts >= maxContacts_)
                 {

@@ -59,10 +59,14 @@ Description
     the body moves and turns freely (no gravity, no gas forces during the
     rebound) until another point of it reaches the wall while approaching
     it; then the contact model is applied again.  The rebound ends when the
-    body separates for good: its centre moves away from the wall and
-    reaches the height of the body's bounding radius before the lowest
-    point could sink back to the wall (it sinks at most at |L|/J_min times
-    the bounding radius).  Free flight is integrated
+    body separates for good: its centre moves away from the wall and its
+    lowest point can never come back to it.  The lowest point's depth
+    sigma below the centre changes at most at omega_max sqrt(Rb^2 -
+    sigma^2) (Rb the bounding radius, omega_max the largest |Omega| the
+    torque-free motion can reach with its conserved |L| and rotational
+    energy, at most |L|/J_min), so sigma <= Rb sin(phi0 + omega_max t),
+    sigma0 = Rb sin(phi0), and the test is that the centre's rise
+    V_n t stays above that bound.  Free flight is integrated
     with the implicit mid-point rule for the body-frame angular momentum
     L_b (Euler's equations dL_b/dt = L_b x J^-1 L_b) and the Cayley
     rotation of the orientation, which together conserve the world
@@ -70,7 +74,8 @@ Description
     the mid-point iteration, ~1e-15), and the body's height above the wall
     is followed with steps no longer than the time the lowest point needs
     to reach the wall at the largest rate it can have (conservative
-    advancement: |V_n| plus 1.2 |Omega| times the bounding radius), but at
+    advancement: |V_n| plus 1.2 |Omega| (at most omega_max) times the
+    bounding radius), but at
     least the time to move minStepFraction of the bounding radius at that
     rate and at most maxStepAngle of rotation; a penetration deeper than
     contactTolerance times the bounding radius at the end of a step is
@@ -233,8 +238,8 @@ private:
         //  reach the wall (conservative advancement), within [dtMin,
         //  dtMax] (see Description).  Lb: angular momentum per unit mass
         //  (body frame), gap: height of the lowest point, Vn: normal
-        //  velocity of the centre, omegaMax = |L|/J_min, Rb: bounding
-        //  radius
+        //  velocity of the centre, omegaMax: the largest |Omega| of the
+        //  torque-free motion, Rb: bounding radius
         scalar flightStep
         (
             const vector& Lb,
