@@ -6,7 +6,10 @@
    angles of ``--angles``, on 1 and 2 worker threads: rebounds per second of
    wall time and CPU time per rebound (user time of the run over its rebounds;
    on a shared machine the wall rate is the lower bound, the CPU time the cost).
-   From these, the time for 10^8 rebounds per angle on two cores.
+   From these, the time for 10^8 rebounds per angle on two cores.  With
+   ``--before DIR`` (a build of an earlier commit: ``DIR/bin/reboundStatistics``
+   and ``DIR/lib/librigidParticle.so``) the same runs of that build alternate
+   with this one's, so both see the same load, and the table gives the speed-up.
 2. Statistical error against N (trials per shape, so the mixture has 4N): the
    L1 distance sum_i |F_N - F_4N| dalpha2 between the mixture's F(alpha2) at N
    and at 4N (independent seeds), and the standard errors of the mixture's mean
@@ -15,7 +18,8 @@
 Usage::
 
     benchmarks/rebound/benchmark.py [--trials 2500000] [--angles 45 90]
-                                    [--error-angle 90] [--quick]
+                                    [--error-angle 90] [--quick] [--before DIR]
+                                    [--no-errors]
 
 Prints Markdown tables (for benchmarks/README.md, section "Rebound").
 """
@@ -54,34 +58,45 @@ def make_case(work: Path, entries: dict[str, str]) -> Path:
     return case
 
 
-def run(case: Path, *args: str) -> tuple[float, float, float]:
-    """(rebounds, wall seconds of the Monte Carlo loop, CPU seconds of the run)."""
+def run(case: Path, *args: str, build: Path | None = None) -> tuple[float, float, float]:
+    """(rebounds, wall seconds of the Monte Carlo loop, CPU seconds of the run)
+    of this build's reboundStatistics, or of the one in ``build``."""
+    env = {**os.environ, "PWD": str(case)}
+    exe = "reboundStatistics"
+    if build is not None:
+        exe = str(build / "bin" / "reboundStatistics")
+        env["LD_LIBRARY_PATH"] = f"{build / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}"
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    proc = subprocess.run(
-        ["reboundStatistics", *args], cwd=case, env={**os.environ, "PWD": str(case)},
-        check=True, capture_output=True, text=True,
-    )
+    proc = subprocess.run([exe, *args], cwd=case, env=env, check=True, capture_output=True, text=True)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     m = re.search(r"Rebounds: (\S+) in (\S+) s", proc.stdout)
     assert m, proc.stdout
     return float(m.group(1)), float(m.group(2)), after.ru_utime - before.ru_utime
 
 
-def throughput(work: Path, trials: int, angles: list[float]) -> list[str]:
+def throughput(work: Path, trials: int, angles: list[float], before: Path | None = None) -> list[str]:
+    builds: list[tuple[str, Path | None]] = [("this", None)]
+    if before is not None:
+        builds.insert(0, ("before", before))
     lines = [
-        "| alpha1 [deg] | threads | rebounds | wall [s] | rebounds/s (wall) | CPU us/rebound | 10^8 on 2 cores (CPU-bound) [s] |",
-        "|---|---|---|---|---|---|---|",
+        "| alpha1 [deg] | build | threads | rebounds | wall [s] | rebounds/s (wall) | CPU us/rebound | 10^8 on 2 cores (CPU-bound) [s] | speed-up (CPU) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     print("\n".join(lines), flush=True)
     for a in angles:
         case = make_case(work, {"alpha1": f"({a:g})"})
         for threads in (1, 2):
-            n, wall, cpu = run(case, "-nTrials", str(trials), "-threads", str(threads))
-            us = cpu / n * 1e6
-            lines.append(
-                f"| {a:g} | {threads} | {n:.3g} | {wall:.2f} | {n / wall:.3g} | {us:.2f} | {1e8 * us * 1e-6 / 2:.0f} |"
-            )
-            print(lines[-1], flush=True)
+            cost: dict[str, float] = {}
+            for name, build in builds:
+                n, wall, cpu = run(case, "-nTrials", str(trials), "-threads", str(threads), build=build)
+                us = cpu / n * 1e6
+                cost[name] = us
+                gain = f"{cost['before'] / us:.2f}" if name == "this" and "before" in cost else ""
+                lines.append(
+                    f"| {a:g} | {name} | {threads} | {n:.3g} | {wall:.2f} | {n / wall:.3g} | {us:.2f} "
+                    f"| {1e8 * us * 1e-6 / 2:.0f} | {gain} |"
+                )
+                print(lines[-1], flush=True)
     return lines
 
 
@@ -116,6 +131,8 @@ def main() -> int:
     parser.add_argument("--angles", type=float, nargs="+", default=[45.0, 90.0])
     parser.add_argument("--error-angle", type=float, default=90.0)
     parser.add_argument("--quick", action="store_true", help="small sizes (a smoke test)")
+    parser.add_argument("--before", type=Path, help="an earlier build (bin/, lib/) to measure side by side")
+    parser.add_argument("--no-errors", action="store_true", help="the throughput only")
     args = parser.parse_args()
 
     trials = 20_000 if args.quick else args.trials
@@ -124,9 +141,10 @@ def main() -> int:
           f"load average {os.getloadavg()[0]:.2f}\n", flush=True)
     start = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        throughput(Path(tmp), trials, args.angles)
-        print()
-        errors(Path(tmp), args.error_angle, sizes)
+        throughput(Path(tmp), trials, args.angles, args.before)
+        if not args.no_errors:
+            print()
+            errors(Path(tmp), args.error_angle, sizes)
     print(f"\n(total {time.perf_counter() - start:.0f} s, load average now {os.getloadavg()[0]:.2f})")
     return 0
 

@@ -105,11 +105,13 @@ inline void advance
     const vector& L = s.Lb;
     const scalar tolSqr = sqr(flightTolerance)*magSqr(L);
 
-    // Second-order Taylor predictor of L_mid = L(t + dt/2)
+    // Predictor of L_mid, the root of L_mid = L + h f(L_mid), h = dt/2,
+    // f(L) = L x J^-1 L: its expansion L + h f + h^2 f'f + O(h^3)
+    // (f'f = d^2L/dt^2; the Taylor series of L(t + h) has h^2/2 there)
     const vector Omega(cmul(invJm, L));
     const vector dLdt(L ^ Omega);
     const vector d2Ldt2((dLdt ^ Omega) + (L ^ cmul(invJm, dLdt)));
-    vector Lmid(L + (0.5*dt)*dLdt + (0.125*dt*dt)*d2Ldt2);
+    vector Lmid(L + (0.5*dt)*dLdt + (0.25*dt*dt)*d2Ldt2);
     for (label iter = 0; iter < 50; ++iter)
     {
         const vector Lnext(L + (0.5*dt)*(Lmid ^ cmul(invJm, Lmid)));
