@@ -158,6 +158,9 @@ def make_stock(case: Path, gas: Path, gas_time: str, r: Run, seed: int) -> None:
     foam_set(case, "0/p", "boundaryField.outlet", "{ type zeroGradient; }")
     steps = round(r.end / r.dt)
     cd = "system/controlDict"
+    # the gas case's transport (constantPrSutherland: Sutherland's mu) is in
+    # the project's library, which stock then loads as the gas solver does
+    foam_set(case, cd, "libs", '("libconstantPrSutherlandThermo.so")')
     foam_set(case, cd, "deltaT", f"{r.dt:g}")
     foam_set(case, cd, "endTime", f"{steps * r.dt:.10g}")
     foam_set(case, cd, "writeInterval", str(steps if r.write else 10 * steps))
@@ -616,13 +619,14 @@ def main(argv: list[str] | None = None) -> int:
                     help="(b) also time this earlier build (a folder with bin/ and lib/) as dusty-full-baseline")
     ap.add_argument("--repeat", type=int, default=1, help="(b) runs per solver, taking turns; the least CPU counts")
     ap.add_argument("--parcels", type=int, help="(b) parcels (default 20000 --full, 2000 --quick)")
+    ap.add_argument("--gas", type=Path, help="a converged gas case to use (default: ensure_gas_case('coarse'))")
     args = ap.parse_args(argv)
     if args.replot:
         plots(json.loads(args.replot.read_text()))
         return 0
     check_environment()
     full = args.full
-    gas = ensure_gas_case("coarse")
+    gas = args.gas.resolve() if args.gas else ensure_gas_case("coarse")
     WORK.mkdir(parents=True, exist_ok=True)
     b = Bench(gas, args.baseline.resolve() if args.baseline else None)
     dt, end = 1e-6, 1.5e-4
@@ -647,7 +651,7 @@ def main(argv: list[str] | None = None) -> int:
                             capture_output=True, text=True).stdout.strip()
     meta = dict(date=time.strftime("%Y-%m-%d %H:%M"), commit=commit, cores=os.cpu_count(),
                 load=os.getloadavg(), mode="full" if full else "quick", elapsed_s=time.time() - t0,
-                baseline=str(args.baseline) if args.baseline else None, repeat=args.repeat)
+                baseline=str(args.baseline) if args.baseline else None, repeat=args.repeat, gas=str(gas))
     print_tables(res)
     if "a" in res:
         print("\nCPU to reach L2 <= 2%:")

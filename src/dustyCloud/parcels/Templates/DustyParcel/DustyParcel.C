@@ -131,7 +131,9 @@ bool Foam::DustyParcel<ParcelType>::move
         const vector dU = k*(gas.U - U_) + aM;
 
         // Exact displacement over h, constrained for a reduced-D mesh
-        vector s = U_*h + dU*(h*h)*phi2(h*k);
+        scalar phi1h, phi2h;
+        phi12(h*k, phi1h, phi2h);
+        vector s = U_*h + dU*(h*h)*phi2h;
         meshTools::constrainDirection(mesh, mesh.solutionD(), s);
         s -= deviation;
         deviation = Zero;
@@ -181,7 +183,7 @@ bool Foam::DustyParcel<ParcelType>::move
             omega_ += kOmega*(gas.Omega - omega_)*t*phi1(t*kOmega);
         }
 
-        U_ += dU*t*phi1(t*k);
+        U_ += dU*t*(t == h ? phi1h : phi1(t*k));
 
         const vector U1(U_);
         p.hitFace(s, cloud, td);

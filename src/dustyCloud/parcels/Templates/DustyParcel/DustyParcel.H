@@ -140,6 +140,9 @@ protected:
         //- Displacement factor: s(t) = u0 t + (k (w - u0) + a) t^2 phi2(k t)
         static inline scalar phi2(const scalar x);
 
+        //- phi1(x) and phi2(x) together (one exponential)
+        static inline void phi12(const scalar x, scalar& p1, scalar& p2);
+
 
 public:
 

@@ -69,4 +69,19 @@ inline Foam::scalar Foam::DustyParcel<ParcelType>::phi2(const scalar x)
 }
 
 
+template<class ParcelType>
+inline void Foam::DustyParcel<ParcelType>::phi12
+(
+    const scalar x,
+    scalar& p1,
+    scalar& p2
+)
+{
+    // phi1 and phi2 as above (the same values), one expm1 for both
+    const scalar e = (x < 1e-4) ? 0 : expm1(-x);
+    p1 = (x < 1e-4) ? 1 - x*(0.5 - x/6) : -e/x;
+    p2 = (x < 1e-3) ? 0.5 - x*(1.0/6 - x/24) : (x + e)/(x*x);
+}
+
+
 // ************************************************************************* //
