@@ -9,6 +9,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
     python benchmarks/gas/bench_gas.py lts-vs-global [-level coarse] [-first-cell 0.05] [-max-minutes 15]
     python benchmarks/gas/bench_gas.py sequence [-levels coarse medium] [-np 2] [-reuse]
     python benchmarks/gas/bench_gas.py grid-study [-levels xcoarse coarse medium] [-o FILE]
+    python benchmarks/gas/bench_gas.py schemes [-level medium] [-iterations 600]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
 ``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
@@ -40,6 +41,17 @@ the solver, and the answer.
 cache already holds, serial or parallel entries alike (it runs nothing):
 gridStudy.json and the Markdown table of the gas README.
 
+``schemes`` restarts the converged cache entry of a level (default medium)
+with each pseudo-time integration for ``-iterations`` iterations: stock
+rhoCentralFoam (forward Euler) at local Courant number 0.2 and 0.1, and
+dustyCentralFoam with the third-order Runge-Kutta polynomial (1/3, 1/2, 1) and
+with van Leer, Tai & Powell's upwind coefficients (0.1481, 0.4, 1) at 0.5. Per
+run: the relative L2 change of rho per iteration over the last 100 iterations
+(median), the same per unit of the Courant-0.2 pseudo time (divided by
+maxCo/0.2), CPU per iteration, and where one further iteration changes rho
+(share of the squared change in the boundary layer 40-65 deg from the
+stagnation line within 0.5 mm of the wall, and beyond 1 mm).
+
 Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
 """
 
@@ -58,8 +70,12 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+import numpy as np
+from foamlib import FoamFieldFile
+
 from dustyfoam import gascase
 from dustyfoam.foamrun import PROJECT_DIR, check_environment, copy_case
+from dustyfoam.freestream import read_free_stream
 from dustyfoam.gas import GasSummary, grid_study, grid_table, solver_log, summarize
 
 TUTORIAL = PROJECT_DIR / "tutorials" / "cylinderM3" / "gas"
@@ -400,6 +416,92 @@ def cached_grid_study(levels: list[str], out: Path) -> dict:
 
 
 # ----------------------------------------------------------------------------
+# pseudo-time integrations from one converged state
+# ----------------------------------------------------------------------------
+
+SCHEMES: dict[str, tuple[str, float, str]] = {
+    "stock FE 0.2": ("rhoCentralFoam", 0.2, "(1)"),
+    "stock FE 0.1": ("rhoCentralFoam", 0.1, "(1)"),
+    "RK3 (1/3 1/2 1) 0.5": ("dustyCentralFoam", 0.5, "(0.333333 0.5 1)"),
+    "vLTP (0.1481 0.4 1) 0.5": ("dustyCentralFoam", 0.5, "(0.1481 0.4 1)"),
+}
+"""Run name -> (solver, maxCo, multiStage coeffs)."""
+
+
+def _internal(path: Path) -> np.ndarray:
+    return np.asarray(FoamFieldFile(path).internal_field, dtype=float)
+
+
+def _change_shares(case: Path, t1: str, t2: str) -> dict[str, float]:
+    C = _internal(case / "0" / "C")
+    V = _internal(case / "0" / "V")
+    w = (_internal(case / t2 / "rho") - _internal(case / t1 / "rho")) ** 2 * V
+    d = np.hypot(C[:, 0], C[:, 1]) - 0.5 * read_free_stream(case / "constant" / "caseParameters").D
+    theta = np.degrees(np.abs(np.arctan2(C[:, 1], -C[:, 0])))
+    bl = (d < 0.5e-3) & (theta > 40) & (theta < 65)
+    return {"share_bl_40_65": float(w[bl].sum() / w.sum()), "share_beyond_1mm": float(w[d > 1e-3].sum() / w.sum())}
+
+
+def run_scheme(source: Path, name: str, iterations: int) -> dict:
+    solver, co, coeffs = SCHEMES[name]
+    case = OUT / ("scheme-" + "".join(c if c.isalnum() else "-" for c in name))
+    if case.exists():
+        shutil.rmtree(case)
+    t0 = gascase_latest(source)
+    keep = {"0", t0, "constant", "system"}
+    shutil.copytree(source, case, ignore=lambda d, n: [x for x in n if Path(d) == source and
+                                                        (x.startswith(("processor", "log.")) or x == "postProcessing"
+                                                         or (_number(x) and x not in keep))])
+    (case / "timeIntegration").unlink(missing_ok=True)
+    sh(["postProcess", "-func", "writeCellVolumes", "-time", "0"], cwd=case)
+    cd = "system/controlDict"
+    end = int(float(t0)) + iterations
+    for entry, value in (("maxCo", str(co)), ("endTime", str(end)), ("writeInterval", str(iterations)),
+                         ("purgeWrite", "0"), ("functions/steadyState/orders", "99")):
+        set_entry(case, cd, entry, value)
+    set_entry(case, "system/fvSolution", "multiStage/coeffs", coeffs)
+    with open(case / f"log.{solver}", "w") as log:
+        subprocess.run([solver], cwd=case, stdout=log, stderr=subprocess.STDOUT, check=True)
+    cpu = [float(line.split()[2]) for line in (case / f"log.{solver}").read_text().splitlines()
+           if line.startswith("ExecutionTime")]
+    set_entry(case, cd, "endTime", str(end + 1))
+    set_entry(case, cd, "writeInterval", "1")
+    with open(case / f"log.{solver}.probe", "w") as log:
+        subprocess.run([solver], cwd=case, stdout=log, stderr=subprocess.STDOUT, check=True)
+    rows = [line.split() for line in next((case / "postProcessing" / "steadyState").glob("*/solutionChange.dat"))
+            .read_text().splitlines() if not line.startswith("#")]
+    tail = [float(r[1]) for r in rows if int(float(r[0])) > end - 100 and int(float(r[0])) <= end]
+    change = float(np.median(tail))
+    out = {"run": name, "solver": solver, "maxCo": co, "coeffs": coeffs, "start": t0, "iterations": iterations,
+           "change_per_iteration": change, "change_per_unit_time": change / (co / 0.2),
+           "cpu_per_iteration_s": (cpu[-1] - cpu[0]) / max(1, len(cpu) - 1),
+           "history": [(int(float(r[0])), float(r[1])) for r in rows]}
+    out.update(_change_shares(case, str(end), str(end + 1)))
+    return out
+
+
+def gascase_latest(case: Path) -> str:
+    return max((p.name for p in case.iterdir() if p.is_dir() and _number(p.name) and float(p.name) > 0), key=float)
+
+
+def schemes_table(rows: list[dict]) -> str:
+    lines = [
+        f"From the converged state (iteration {rows[0]['start']}), {rows[0]['iterations']} iterations each:",
+        "",
+        "| integration | solver | maxCo | change of ρ per iteration | per unit of Co-0.2 pseudo time | CPU per iteration [s] | "
+        "share in the boundary layer 40–65° | share beyond 1 mm (shock) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['run']} | {r['solver']} | {r['maxCo']} | {r['change_per_iteration']:.2e} | "
+            f"{r['change_per_unit_time']:.2e} | {r['cpu_per_iteration_s']:.3f} | {r['share_bl_40_65'] * 100:.1f} % | "
+            f"{r['share_beyond_1mm'] * 100:.1f} % |"
+        )
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------
 
 
 def save(name: str, data: object) -> None:
@@ -437,6 +539,10 @@ def main() -> None:
     p = sub.add_parser("grid-study")
     p.add_argument("-levels", nargs=3, default=["xcoarse", "coarse", "medium"])
     p.add_argument("-o", dest="output", default=str(TUTORIAL / "gridStudy.json"))
+    p = sub.add_parser("schemes")
+    p.add_argument("-level", default="medium")
+    p.add_argument("-iterations", type=int, default=600)
+    p.add_argument("-runs", nargs="+", default=list(SCHEMES), help="names of SCHEMES")
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -457,12 +563,23 @@ def main() -> None:
         save("lts-vs-global", lts_vs_global(args.level, args.first_cell, args.max_minutes, args.write))
     elif args.cmd == "sequence":
         save("sequence", sequence(args.levels, args.np, args.reuse))
+    elif args.cmd == "schemes":
+        source = gascase.cached_case(args.level, False) or gascase.cached_case(args.level, True)
+        if source is None:
+            sys.exit(f"level {args.level}: no converged entry in {gascase.CACHE_DIR}")
+        old = {r["run"]: r for r in (load("schemes") or [])}
+        for name in args.runs:
+            old[name] = run_scheme(source, name, args.iterations)
+            save("schemes", list(old.values()))
     elif args.cmd == "grid-study":
         print(grid_table(cached_grid_study(args.levels, Path(args.output))))
         return
 
     levels, paper, lts, wall = load("levels"), load("paper-cost"), load("lts-vs-global"), load("wall")
-    seq = load("sequence")
+    seq, schemes = load("sequence"), load("schemes")
+    if schemes:
+        print(schemes_table(schemes))
+        print()
     if seq:
         print(sequence_table(seq))
         print()
