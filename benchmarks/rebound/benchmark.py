@@ -10,6 +10,10 @@
    ``--before DIR`` (a build of an earlier commit: ``DIR/bin/reboundStatistics``
    and ``DIR/lib/librigidParticle.so``) the same runs of that build alternate
    with this one's, so both see the same load, and the table gives the speed-up.
+   ``--instructions N``: the instructions per rebound counted by valgrind's
+   callgrind (independent of the machine's load; the difference of runs of N
+   and 3N trials per shape, so start-up and output cancel), for this build and
+   the ``--before`` one.
 2. Statistical error against N (trials per shape, so the mixture has 4N): the
    L1 distance sum_i |F_N - F_4N| dalpha2 between the mixture's F(alpha2) at N
    and at 4N (independent seeds), and the standard errors of the mixture's mean
@@ -19,7 +23,7 @@ Usage::
 
     benchmarks/rebound/benchmark.py [--trials 2500000] [--angles 45 90]
                                     [--error-angle 90] [--quick] [--before DIR]
-                                    [--no-errors]
+                                    [--no-errors] [--instructions N]
 
 Prints Markdown tables (for benchmarks/README.md, section "Rebound").
 """
@@ -100,6 +104,43 @@ def throughput(work: Path, trials: int, angles: list[float], before: Path | None
     return lines
 
 
+def instructions(work: Path, trials: int, angles: list[float], before: Path | None = None) -> list[str]:
+    """Instructions per mixture rebound (callgrind), for this build and ``before``."""
+    builds: list[tuple[str, Path | None]] = [("this", None)]
+    if before is not None:
+        builds.insert(0, ("before", before))
+    lines = [
+        "| alpha1 [deg] | build | instructions per rebound (callgrind) | ratio before/this |",
+        "|---|---|---|---|",
+    ]
+    print("\n".join(lines), flush=True)
+    for a in angles:
+        case = make_case(work, {"alpha1": f"({a:g})"})
+        counts: dict[str, float] = {}
+        for name, build in builds:
+            env = {**os.environ, "PWD": str(case)}
+            exe = "reboundStatistics"
+            if build is not None:
+                exe = str(build / "bin" / "reboundStatistics")
+                env["LD_LIBRARY_PATH"] = f"{build / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}"
+            total = []
+            for n in (trials, 3 * trials):
+                out = case / f"callgrind.{name}.{n}"
+                subprocess.run(
+                    ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", exe,
+                     "-nTrials", str(n), "-threads", "1"],
+                    cwd=case, env=env, check=True, capture_output=True, text=True,
+                )
+                m = re.search(r"^summary:\s+(\d+)", out.read_text(), re.M)
+                assert m, out
+                total.append(float(m.group(1)))
+            counts[name] = (total[1] - total[0]) / (2 * trials * 4)
+            ratio = f"{counts['before'] / counts[name]:.2f}" if name == "this" and "before" in counts else ""
+            lines.append(f"| {a:g} | {name} | {counts[name]:.0f} | {ratio} |")
+            print(lines[-1], flush=True)
+    return lines
+
+
 def errors(work: Path, alpha1: float, sizes: list[int]) -> list[str]:
     lines = [
         f"| N per shape (mixture 4N) | L1(F_N, F_4N) | se mean V | se mean v | se mean u | (alpha1 = {alpha1:g} deg) |",
@@ -133,6 +174,8 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true", help="small sizes (a smoke test)")
     parser.add_argument("--before", type=Path, help="an earlier build (bin/, lib/) to measure side by side")
     parser.add_argument("--no-errors", action="store_true", help="the throughput only")
+    parser.add_argument("--instructions", type=int, metavar="N",
+                        help="also count instructions per rebound with callgrind (N trials per shape)")
     args = parser.parse_args()
 
     trials = 20_000 if args.quick else args.trials
@@ -142,6 +185,9 @@ def main() -> int:
     start = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         throughput(Path(tmp), trials, args.angles, args.before)
+        if args.instructions:
+            print()
+            instructions(Path(tmp), args.instructions, args.angles, args.before)
         if not args.no_errors:
             print()
             errors(Path(tmp), args.error_angle, sizes)
