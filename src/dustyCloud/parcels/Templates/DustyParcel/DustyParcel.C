@@ -54,12 +54,15 @@ bool Foam::DustyParcel<ParcelType>::move
     }
 
     // Rates of the motion (see DustyParcel.H): those of the previous
-    // sub-step's mid-step state serve as the predictor's, so each sub-step
-    // evaluates the rates once; re-evaluated at the start state at the first
-    // sub-step and after a wall interaction changed the velocity
+    // sub-step's mid-step state serve as the predictor's while the parcel
+    // stays in its cell, so such a sub-step evaluates the rates once; they
+    // are evaluated at the start state at the first sub-step, in a new cell
+    // (the gas changes there, and a parcel continuing on another rank
+    // starts afresh: any decomposition gives the serial result) and after
+    // a wall interaction changed the velocity
     scalar k = 0, kOmega = 0;
     vector aM(Zero);
-    bool haveRates = false;
+    label ratesCell = -1;
 
     // The 2D mesh's correction of the position's drift out of the mesh
     // centre plane (round-off only: the displacement is in the plane),
@@ -104,10 +107,10 @@ bool Foam::DustyParcel<ParcelType>::move
         // predictor needs its rates to first order only: the previous
         // sub-step's, O(h) away, keep the step second order (doc/derivations.md
         // sect. 2)
-        if (!haveRates)
+        if (celli != ratesCell)
         {
             cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
-            haveRates = true;
+            ratesCell = celli;
         }
 
         const vector dU0 = k*(gas.U - U_) + aM;
@@ -191,7 +194,7 @@ bool Foam::DustyParcel<ParcelType>::move
         {
             // A wall interaction: the rates of before the impact are not a
             // predictor for after it
-            haveRates = false;
+            ratesCell = -1;
         }
     }
 
