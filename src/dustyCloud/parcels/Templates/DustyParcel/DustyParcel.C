@@ -15,6 +15,8 @@ License
 #include "meshTools.H"
 #include "wallPolyPatch.H"
 #include "frozenGas.H"
+#include "particleShape.H"
+#include "rigidBodyRotation.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -36,6 +38,36 @@ bool Foam::DustyParcel<ParcelType>::move
     const polyMesh& mesh = cloud.pMesh();
     const scalar maxCo = cloud.maxCo();
     const label maxSubSteps = cloud.maxSubSteps();
+
+    // A non-sphere's principal moments of inertia per unit mass J (body
+    // frame), and the factors turning the rotational rate of the
+    // volume-equivalent sphere, k/I_eq, into the axes' rates k/J_i
+    vector J(Zero);
+    vector rateFactors(Zero);
+    if (shape_)
+    {
+        J = cloud.shape(p).inertiaPerMass();
+        const scalar IeqPerMass =
+            particleShape(particleShape::shapeType::sphere, rEq_, rEq_, rEq_)
+           .inertiaPerMass().x();
+        rateFactors = cmptDivide(vector::uniform(IeqPerMass), J);
+    }
+
+    // Rates of the motion (see DustyParcel.H): those of the previous
+    // sub-step's mid-step state serve as the predictor's while the parcel
+    // stays in its cell, so such a sub-step evaluates the rates once; they
+    // are evaluated at the start state at the first sub-step, in a new cell
+    // (the gas changes there, and a parcel continuing on another rank
+    // starts afresh: any decomposition gives the serial result) and after
+    // a wall interaction changed the velocity
+    scalar k = 0, kOmega = 0;
+    vector aM(Zero);
+    label ratesCell = -1;
+
+    // The 2D mesh's correction of the position's drift out of the mesh
+    // centre plane (round-off only: the displacement is in the plane),
+    // once per step
+    vector deviation(p.deviationFromMeshCentre());
 
     label nSubSteps = 0;
 
@@ -71,25 +103,43 @@ bool Foam::DustyParcel<ParcelType>::move
           : fg.stateAt(p.coordinates(), p.currentTetIndices(), celli)
         );
 
-        // Exponential midpoint: rates at the state predicted at h/2
-        scalar k, kOmega;
-        vector aM;
-        cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
+        // Exponential midpoint: rates at the state predicted at h/2. The
+        // predictor needs its rates to first order only: the previous
+        // sub-step's, O(h) away, keep the step second order (doc/derivations.md
+        // sect. 2)
+        if (celli != ratesCell)
+        {
+            cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
+            ratesCell = celli;
+        }
 
         const vector dU0 = k*(gas.U - U_) + aM;
-        const vector dW0 = kOmega*(gas.Omega - omega_);
         const vector Uh = U_ + dU0*(0.5*h)*phi1(0.5*h*k);
-        const vector omegah = omega_ + dW0*(0.5*h)*phi1(0.5*h*kOmega);
+        vector omegah(omega_);
+        if (shape_)
+        {
+            quaternion qh(orientation_);
+            rigidBodyRotation::step
+            (
+                J, kOmega*rateFactors, gas.Omega, omegah, qh, 0.5*h
+            );
+        }
+        else
+        {
+            omegah += kOmega*(gas.Omega - omega_)*(0.5*h)*phi1(0.5*h*kOmega);
+        }
 
         cloud.rates(p, gas, Uh, omegah, k, aM, kOmega);
 
         const vector dU = k*(gas.U - U_) + aM;
-        const vector dW = kOmega*(gas.Omega - omega_);
 
         // Exact displacement over h, constrained for a reduced-D mesh
-        vector s = U_*h + dU*(h*h)*phi2(h*k);
+        scalar phi1h, phi2h;
+        phi12(h*k, phi1h, phi2h);
+        vector s = U_*h + dU*(h*h)*phi2h;
         meshTools::constrainDirection(mesh, mesh.solutionD(), s);
-        s -= p.deviationFromMeshCentre();
+        s -= deviation;
+        deviation = Zero;
 
         const scalar sf0 = p.stepFraction();
         const scalar remaining = p.trackToFace(s, h/trackTime);
@@ -121,21 +171,31 @@ bool Foam::DustyParcel<ParcelType>::move
             p.stepFraction() = sf0 + t/trackTime;
         }
 
-        // Rotation vector: integral of omega over t (a sphere's
-        // orientation is of no consequence: skipped)
-        const vector theta =
-            shape_ ? omega_*t + dW*(t*t)*phi2(t*kOmega) : vector::zero;
-        const scalar magTheta = mag(theta);
-        if (magTheta > VSMALL)
+        // Spin and orientation over t: Euler's equations for a non-sphere,
+        // the scalar exponential step for a sphere (whose orientation is of
+        // no consequence: not turned)
+        if (shape_)
         {
-            orientation_ = quaternion(theta/magTheta, magTheta)*orientation_;
-            orientation_.normalize();
+            rigidBodyRotation::step
+            (
+                J, kOmega*rateFactors, gas.Omega, omega_, orientation_, t
+            );
+        }
+        else
+        {
+            omega_ += kOmega*(gas.Omega - omega_)*t*phi1(t*kOmega);
         }
 
-        U_ += dU*t*phi1(t*k);
-        omega_ += dW*t*phi1(t*kOmega);
+        U_ += dU*t*(t == h ? phi1h : phi1(t*k));
 
+        const vector U1(U_);
         p.hitFace(s, cloud, td);
+        if (U_ != U1)
+        {
+            // A wall interaction: the rates of before the impact are not a
+            // predictor for after it
+            ratesCell = -1;
+        }
     }
 
     return td.keepParticle;
