@@ -2,7 +2,7 @@
 
 Hand-derived results for a dilute gas of identical rough inelastic hard
 spheres, used to verify the binary collision kernel
-(``src/particleCollision``) and, later, the DSMC of the cloud:
+(``src/rigidParticle/roughSphereCollision``) and, later, the DSMC of the cloud:
 
 - the collision frequency per particle of a Maxwellian gas;
 - the mean translational and rotational energy changes per collision;

@@ -18,7 +18,7 @@ Description
     Monte Carlo: Bird's no-time-counter (NTC) scheme (G.A. Bird, Molecular
     Gas Dynamics and the Direct Simulation of Gas Flows, 1994, sect. 11.1)
     in every cell, with the binary collision of rough inelastic hard
-    spheres of eqs. (13)-(15) (roughSphereCollision, libparticleCollision).
+    spheres of eqs. (13)-(15) (roughSphereCollision, librigidParticle).
     Every particle is a hard sphere of its volume-equivalent radius rEq
     (doc/model-readings.md sect. 9), mass m = rho 4/3 pi rEq^3 and I = 2/5 m rEq^2.
 
