@@ -237,7 +237,7 @@ def test_spin_1e6(cylinder: Path) -> None:
 def _dsmc_registered() -> bool:
     src = (Path(__file__).parents[1] / "src/dustyCloud/parcels/derived/dustyParcel"
            / "makeDustyParcelSubmodels.C").read_text()
-    return "makeCollisionModelType(DSMCCollision" in src
+    return "makeDustyCollisionModelType(DSMCCollision" in src
 
 
 @pytest.mark.skipif(not _dsmc_registered(), reason="collision model dsmc not registered")

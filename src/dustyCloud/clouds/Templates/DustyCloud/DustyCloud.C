@@ -12,9 +12,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DustyCloud.H"
-#include "InjectionModel.H"
-#include "WallInteractionModel.H"
-#include "CollisionModel.H"
+#include "DustyInjectionModel.H"
+#include "DustyWallInteractionModel.H"
+#include "DustyCollisionModel.H"
 #include "meshTools.H"
 #include "emptyPolyPatch.H"
 #include "OStringStream.H"
@@ -364,18 +364,18 @@ Foam::DustyCloud<ParcelType>::DustyCloud
 
     injection_.reset
     (
-        InjectionModel<DustyCloud<ParcelType>>::New(properties_, *this).ptr()
+        DustyInjectionModel<DustyCloud<ParcelType>>::New(properties_, *this).ptr()
     );
     wallInteraction_.reset
     (
-        WallInteractionModel<DustyCloud<ParcelType>>::New
+        DustyWallInteractionModel<DustyCloud<ParcelType>>::New
         (
             properties_, *this
         ).ptr()
     );
     collision_.reset
     (
-        CollisionModel<DustyCloud<ParcelType>>::New(properties_, *this).ptr()
+        DustyCollisionModel<DustyCloud<ParcelType>>::New(properties_, *this).ptr()
     );
 
     // Parcels of the start time (restart)

@@ -82,9 +82,9 @@ namespace Foam
 {
 
 // Forward declaration of submodel families
-template<class CloudType> class InjectionModel;
-template<class CloudType> class WallInteractionModel;
-template<class CloudType> class CollisionModel;
+template<class CloudType> class DustyInjectionModel;
+template<class CloudType> class DustyWallInteractionModel;
+template<class CloudType> class DustyCollisionModel;
 
 /*---------------------------------------------------------------------------*\
                          Class DustyCloud Declaration
@@ -140,9 +140,9 @@ private:
         //- Cut depth of cutPrism parcels (cloud-wide, from the injection)
         scalar cutDepth_;
 
-        autoPtr<InjectionModel<DustyCloud<ParcelType>>> injection_;
-        autoPtr<WallInteractionModel<DustyCloud<ParcelType>>> wallInteraction_;
-        autoPtr<CollisionModel<DustyCloud<ParcelType>>> collision_;
+        autoPtr<DustyInjectionModel<DustyCloud<ParcelType>>> injection_;
+        autoPtr<DustyWallInteractionModel<DustyCloud<ParcelType>>> wallInteraction_;
+        autoPtr<DustyCollisionModel<DustyCloud<ParcelType>>> collision_;
 
         // Counters (real-parcel counts on this rank since the start)
         label nInjected_;
@@ -227,15 +227,15 @@ public:
             const liftModel& lift() const { return *lift_; }
             const torqueModel& torque() const { return *torque_; }
 
-            InjectionModel<DustyCloud<ParcelType>>& injection()
+            DustyInjectionModel<DustyCloud<ParcelType>>& injection()
             {
                 return *injection_;
             }
-            WallInteractionModel<DustyCloud<ParcelType>>& wallInteraction()
+            DustyWallInteractionModel<DustyCloud<ParcelType>>& wallInteraction()
             {
                 return *wallInteraction_;
             }
-            CollisionModel<DustyCloud<ParcelType>>& collision()
+            DustyCollisionModel<DustyCloud<ParcelType>>& collision()
             {
                 return *collision_;
             }

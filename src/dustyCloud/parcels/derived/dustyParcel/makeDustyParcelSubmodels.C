@@ -17,7 +17,7 @@ Description
 
 #include "dustyCloud.H"
 
-#include "NoInjection.H"
+#include "NoDustyInjection.H"
 #include "CloudBlockInjection.H"
 #include "MaxwellianBoxInjection.H"
 #include "PatchInflowInjection.H"
@@ -36,7 +36,7 @@ Description
 #include "Erosion.H"
 #include "WallFaceStatistics.H"
 
-#include "NoCollision.H"
+#include "NoDustyCollision.H"
 #include "DSMCCollision.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -45,19 +45,19 @@ namespace Foam
 {
     typedef dustyCloud CloudType;
 
-    makeInjectionModel(CloudType);
-    makeInjectionModelType(NoInjection, CloudType);
-    makeInjectionModelType(CloudBlockInjection, CloudType);
-    makeInjectionModelType(MaxwellianBoxInjection, CloudType);
-    makeInjectionModelType(PatchInflowInjection, CloudType);
+    makeDustyInjectionModel(CloudType);
+    makeDustyInjectionModelType(NoDustyInjection, CloudType);
+    makeDustyInjectionModelType(CloudBlockInjection, CloudType);
+    makeDustyInjectionModelType(MaxwellianBoxInjection, CloudType);
+    makeDustyInjectionModelType(PatchInflowInjection, CloudType);
 
-    makeWallInteractionModel(CloudType);
-    makeWallInteractionModelType(NoWallInteraction, CloudType);
-    makeWallInteractionModelType(StickWall, CloudType);
-    makeWallInteractionModelType(SpecularWall, CloudType);
-    makeWallInteractionModelType(RestitutionWall, CloudType);
-    makeWallInteractionModelType(SphereRebound, CloudType);
-    makeWallInteractionModelType(NonSphericalReboundWall, CloudType);
+    makeDustyWallInteractionModel(CloudType);
+    makeDustyWallInteractionModelType(NoWallInteraction, CloudType);
+    makeDustyWallInteractionModelType(StickWall, CloudType);
+    makeDustyWallInteractionModelType(SpecularWall, CloudType);
+    makeDustyWallInteractionModelType(RestitutionWall, CloudType);
+    makeDustyWallInteractionModelType(SphereRebound, CloudType);
+    makeDustyWallInteractionModelType(NonSphericalReboundWall, CloudType);
 
     makeCloudFunction(CloudType);
     makeCloudFunctionType(WallStatistics, CloudType);
@@ -67,9 +67,9 @@ namespace Foam
     makeCloudFunctionType(Erosion, CloudType);
     makeCloudFunctionType(WallFaceStatistics, CloudType);
 
-    makeCollisionModel(CloudType);
-    makeCollisionModelType(NoCollision, CloudType);
-    makeCollisionModelType(DSMCCollision, CloudType);
+    makeDustyCollisionModel(CloudType);
+    makeDustyCollisionModelType(NoDustyCollision, CloudType);
+    makeDustyCollisionModelType(DSMCCollision, CloudType);
 }
 
 

@@ -229,7 +229,7 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     CloudType& cloud
 )
 :
-    CollisionModel<CloudType>(dict, cloud, typeName),
+    DustyCollisionModel<CloudType>(dict, cloud, typeName),
     kernel_(this->coeffDict()),
     seed_(0),
     resetInterval_

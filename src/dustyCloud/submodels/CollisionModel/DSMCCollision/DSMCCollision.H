@@ -164,7 +164,7 @@ SourceFiles
 #ifndef DSMCCollision_H
 #define DSMCCollision_H
 
-#include "CollisionModel.H"
+#include "DustyCollisionModel.H"
 #include "roughSphereCollision.H"
 #include "streamSeed.H"
 #include "scalarField.H"
@@ -183,7 +183,7 @@ namespace Foam
 template<class CloudType>
 class DSMCCollision
 :
-    public CollisionModel<CloudType>
+    public DustyCollisionModel<CloudType>
 {
 public:
 

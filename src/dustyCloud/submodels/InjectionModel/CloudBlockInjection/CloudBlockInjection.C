@@ -61,7 +61,7 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     const word& type
 )
 :
-    InjectionModel<CloudType>(dict, cloud, type),
+    DustyInjectionModel<CloudType>(dict, cloud, type),
     SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
     origin_(this->coeffDict().template get<vector>("origin")),
     length_(readInRange("length", 0, GREAT)),

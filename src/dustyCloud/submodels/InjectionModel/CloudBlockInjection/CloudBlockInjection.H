@@ -65,7 +65,7 @@ SourceFiles
 #ifndef CloudBlockInjection_H
 #define CloudBlockInjection_H
 
-#include "InjectionModel.H"
+#include "DustyInjectionModel.H"
 #include "sizeDistribution.H"
 #include "particleShapePopulation.H"
 #include "meshSearch.H"
@@ -81,7 +81,7 @@ namespace Foam
 template<class CloudType>
 class CloudBlockInjection
 :
-    public InjectionModel<CloudType>
+    public DustyInjectionModel<CloudType>
 {
 protected:
 

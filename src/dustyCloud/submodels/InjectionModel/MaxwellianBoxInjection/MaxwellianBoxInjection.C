@@ -207,7 +207,7 @@ Foam::MaxwellianBoxInjection<CloudType>::MaxwellianBoxInjection
     CloudType& cloud
 )
 :
-    InjectionModel<CloudType>(dict, cloud, typeName),
+    DustyInjectionModel<CloudType>(dict, cloud, typeName),
     SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
     numberDensity_(readInRange("numberDensity", 0, VGREAT, false)),
     nParcels_(this->coeffDict().template getOrDefault<label>("nParcels", 0)),

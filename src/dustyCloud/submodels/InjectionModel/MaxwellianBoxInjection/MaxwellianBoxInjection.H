@@ -79,7 +79,7 @@ SourceFiles
 #ifndef MaxwellianBoxInjection_H
 #define MaxwellianBoxInjection_H
 
-#include "InjectionModel.H"
+#include "DustyInjectionModel.H"
 #include "Random.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -94,7 +94,7 @@ namespace Foam
 template<class CloudType>
 class MaxwellianBoxInjection
 :
-    public InjectionModel<CloudType>
+    public DustyInjectionModel<CloudType>
 {
     // Private Data
 

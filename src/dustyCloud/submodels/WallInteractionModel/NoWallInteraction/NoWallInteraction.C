@@ -21,7 +21,7 @@ Foam::NoWallInteraction<CloudType>::NoWallInteraction
     CloudType& cloud
 )
 :
-    WallInteractionModel<CloudType>(dict, cloud, typeName)
+    DustyWallInteractionModel<CloudType>(dict, cloud, typeName)
 {}
 
 

@@ -30,7 +30,7 @@ SourceFiles
 #ifndef NoWallInteraction_H
 #define NoWallInteraction_H
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,7 +44,7 @@ namespace Foam
 template<class CloudType>
 class NoWallInteraction
 :
-    public WallInteractionModel<CloudType>
+    public DustyWallInteractionModel<CloudType>
 {
 
 public:

@@ -21,7 +21,7 @@ Foam::NonSphericalReboundWall<CloudType>::NonSphericalReboundWall
     CloudType& cloud
 )
 :
-    WallInteractionModel<CloudType>(dict, cloud, typeName),
+    DustyWallInteractionModel<CloudType>(dict, cloud, typeName),
     model_(this->coeffDict()),
     nNotConverged_(0),
     nNotSeparated_(0),

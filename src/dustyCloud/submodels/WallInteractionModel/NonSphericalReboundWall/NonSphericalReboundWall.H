@@ -42,7 +42,7 @@ SourceFiles
 #ifndef NonSphericalReboundWall_H
 #define NonSphericalReboundWall_H
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 #include "NonSphericalRebound.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -57,7 +57,7 @@ namespace Foam
 template<class CloudType>
 class NonSphericalReboundWall
 :
-    public WallInteractionModel<CloudType>
+    public DustyWallInteractionModel<CloudType>
 {
     // Private Data
 

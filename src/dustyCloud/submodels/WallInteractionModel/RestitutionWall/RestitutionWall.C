@@ -21,7 +21,7 @@ Foam::RestitutionWall<CloudType>::RestitutionWall
     CloudType& cloud
 )
 :
-    WallInteractionModel<CloudType>(dict, cloud, typeName),
+    DustyWallInteractionModel<CloudType>(dict, cloud, typeName),
     e_(this->coeffDict().template get<scalar>("e")),
     mu_(this->coeffDict().template get<scalar>("mu"))
 {

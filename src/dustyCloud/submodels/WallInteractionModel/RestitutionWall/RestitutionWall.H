@@ -35,7 +35,7 @@ SourceFiles
 #ifndef RestitutionWall_H
 #define RestitutionWall_H
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -49,7 +49,7 @@ namespace Foam
 template<class CloudType>
 class RestitutionWall
 :
-    public WallInteractionModel<CloudType>
+    public DustyWallInteractionModel<CloudType>
 {
     // Private Data
 

@@ -21,7 +21,7 @@ Foam::SpecularWall<CloudType>::SpecularWall
     CloudType& cloud
 )
 :
-    WallInteractionModel<CloudType>(dict, cloud, typeName)
+    DustyWallInteractionModel<CloudType>(dict, cloud, typeName)
 {}
 
 

@@ -28,7 +28,7 @@ SourceFiles
 #ifndef SpecularWall_H
 #define SpecularWall_H
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -42,7 +42,7 @@ namespace Foam
 template<class CloudType>
 class SpecularWall
 :
-    public WallInteractionModel<CloudType>
+    public DustyWallInteractionModel<CloudType>
 {
 
 public:

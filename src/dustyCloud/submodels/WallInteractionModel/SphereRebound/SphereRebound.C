@@ -21,7 +21,7 @@ Foam::SphereRebound<CloudType>::SphereRebound
     CloudType& cloud
 )
 :
-    WallInteractionModel<CloudType>(dict, cloud, typeName),
+    DustyWallInteractionModel<CloudType>(dict, cloud, typeName),
     model_(this->coeffDict())
 {}
 

@@ -40,7 +40,7 @@ SourceFiles
 #ifndef SphereRebound_H
 #define SphereRebound_H
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 #include "NonSphericalRebound.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -55,7 +55,7 @@ namespace Foam
 template<class CloudType>
 class SphereRebound
 :
-    public WallInteractionModel<CloudType>
+    public DustyWallInteractionModel<CloudType>
 {
     // Private Data
 

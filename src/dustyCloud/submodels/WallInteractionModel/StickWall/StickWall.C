@@ -21,7 +21,7 @@ Foam::StickWall<CloudType>::StickWall
     CloudType& cloud
 )
 :
-    WallInteractionModel<CloudType>(dict, cloud, typeName)
+    DustyWallInteractionModel<CloudType>(dict, cloud, typeName)
 {}
 
 

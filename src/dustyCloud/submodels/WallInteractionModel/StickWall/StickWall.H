@@ -29,7 +29,7 @@ SourceFiles
 #ifndef StickWall_H
 #define StickWall_H
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -43,7 +43,7 @@ namespace Foam
 template<class CloudType>
 class StickWall
 :
-    public WallInteractionModel<CloudType>
+    public DustyWallInteractionModel<CloudType>
 {
 
 public:

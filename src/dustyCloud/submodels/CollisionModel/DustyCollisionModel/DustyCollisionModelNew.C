@@ -11,13 +11,13 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "CollisionModel.H"
+#include "DustyCollisionModel.H"
 
 // * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::autoPtr<Foam::CollisionModel<CloudType>>
-Foam::CollisionModel<CloudType>::New
+Foam::autoPtr<Foam::DustyCollisionModel<CloudType>>
+Foam::DustyCollisionModel<CloudType>::New
 (
     const dictionary& dict,
     CloudType& owner
@@ -40,7 +40,7 @@ Foam::CollisionModel<CloudType>::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<CollisionModel<CloudType>>(cstrIter()(dict, owner));
+    return autoPtr<DustyCollisionModel<CloudType>>(cstrIter()(dict, owner));
 }
 
 

@@ -11,13 +11,13 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "WallInteractionModel.H"
+#include "DustyWallInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::autoPtr<Foam::WallInteractionModel<CloudType>>
-Foam::WallInteractionModel<CloudType>::New
+Foam::autoPtr<Foam::DustyWallInteractionModel<CloudType>>
+Foam::DustyWallInteractionModel<CloudType>::New
 (
     const dictionary& dict,
     CloudType& owner
@@ -40,7 +40,7 @@ Foam::WallInteractionModel<CloudType>::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<WallInteractionModel<CloudType>>(cstrIter()(dict, owner));
+    return autoPtr<DustyWallInteractionModel<CloudType>>(cstrIter()(dict, owner));
 }
 
 

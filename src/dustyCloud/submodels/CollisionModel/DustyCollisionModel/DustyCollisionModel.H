@@ -10,26 +10,25 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 
 Class
-    Foam::InjectionModel
+    Foam::DustyCollisionModel
 
 Description
-    Base of the injection models: they add parcels to the cloud. A model
-    keeps whatever it needs for a restart in the cloud's state dictionary
-    (uniform/lagrangian/<cloud>/<cloud>State).
+    Base of the particle-particle collision models (sect. 5): called once
+    per time step after the parcels moved.
 
-    Models: none, cloudBlock (Fig. 8), patchInflow, maxwellianBox.
+    Models: none, dsmc (Bird's no-time-counter with rough spheres).
 
-    Selected by the entry injectionModel of the cloud's properties; a model's
+    Selected by the entry collisionModel of the cloud's properties; a model's
     coefficients are in the sub-dictionary <model>Coeffs.
 
 SourceFiles
-    InjectionModel.C
-    InjectionModelNew.C
+    DustyCollisionModel.C
+    CollisionModelNew.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef InjectionModel_H
-#define InjectionModel_H
+#ifndef DustyCollisionModel_H
+#define DustyCollisionModel_H
 
 #include "IOdictionary.H"
 #include "autoPtr.H"
@@ -41,11 +40,11 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class InjectionModel Declaration
+                         Class DustyCollisionModel Declaration
 \*---------------------------------------------------------------------------*/
 
 template<class CloudType>
-class InjectionModel
+class DustyCollisionModel
 {
 protected:
 
@@ -64,12 +63,12 @@ protected:
 public:
 
     //- Runtime type information
-    TypeName("InjectionModel");
+    TypeName("DustyCollisionModel");
 
     declareRunTimeSelectionTable
     (
         autoPtr,
-        InjectionModel,
+        DustyCollisionModel,
         dictionary,
         (
             const dictionary& dict,
@@ -82,7 +81,7 @@ public:
     // Constructors
 
         //- Construct from the cloud's properties, the cloud and the type
-        InjectionModel
+        DustyCollisionModel
         (
             const dictionary& dict,
             CloudType& owner,
@@ -91,7 +90,7 @@ public:
 
 
     //- Selector
-    static autoPtr<InjectionModel<CloudType>> New
+    static autoPtr<DustyCollisionModel<CloudType>> New
     (
         const dictionary& dict,
         CloudType& owner
@@ -99,7 +98,7 @@ public:
 
 
     //- Destructor
-    virtual ~InjectionModel() = default;
+    virtual ~DustyCollisionModel() = default;
 
 
     // Member Functions
@@ -109,20 +108,11 @@ public:
         const dictionary& dict() const { return dict_; }
         const dictionary& coeffDict() const { return coeffDict_; }
 
-        //- Inject the parcels of the current time step
-        virtual void inject() = 0;
+        //- Collide the parcels of the current time step
+        virtual void collide() = 0;
 
-        //- True when no more parcels will come (on this rank)
-        virtual bool finished() const = 0;
-
-        //- Check what the injection will make (e.g. draw the candidates
-        //  and check their sizes) without injecting (dustyParcelFoam
-        //  -checkInputs)
-        virtual void check()
-        {}
-
-        //- Put the model's restart state into the cloud's state dictionary
-        //  (called before the cloud writes it)
+        //- Write the model's fields and state at a write time (the state
+        //  for a restart goes into the cloud's state dictionary)
         virtual void write() const
         {}
 };
@@ -134,18 +124,18 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-#define makeInjectionModel(CloudType)                                                   \
+#define makeDustyCollisionModel(CloudType)                                                   \
                                                                                \
-    defineNamedTemplateTypeNameAndDebug(InjectionModel<CloudType>, 0);                  \
+    defineNamedTemplateTypeNameAndDebug(DustyCollisionModel<CloudType>, 0);                  \
                                                                                \
-    defineTemplateRunTimeSelectionTable(InjectionModel<CloudType>, dictionary);
+    defineTemplateRunTimeSelectionTable(DustyCollisionModel<CloudType>, dictionary);
 
 
-#define makeInjectionModelType(SS, CloudType)                                           \
+#define makeDustyCollisionModelType(SS, CloudType)                                           \
                                                                                \
     defineNamedTemplateTypeNameAndDebug(SS<CloudType>, 0);                     \
                                                                                \
-    InjectionModel<CloudType>::                                                         \
+    DustyCollisionModel<CloudType>::                                                         \
         adddictionaryConstructorToTable<SS<CloudType>>                         \
             add##SS##CloudType##ConstructorToTable_;
 
@@ -153,8 +143,8 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #ifdef NoRepository
-    #include "InjectionModel.C"
-    #include "InjectionModelNew.C"
+    #include "DustyCollisionModel.C"
+    #include "DustyCollisionModelNew.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -11,37 +11,22 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "InjectionModel.H"
+#include "DustyInjectionModel.H"
 
-// * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::autoPtr<Foam::InjectionModel<CloudType>>
-Foam::InjectionModel<CloudType>::New
+Foam::DustyInjectionModel<CloudType>::DustyInjectionModel
 (
     const dictionary& dict,
-    CloudType& owner
+    CloudType& owner,
+    const word& type
 )
-{
-    const word modelType(dict.get<word>("injectionModel"));
-
-    Info<< "Selecting injectionModel " << modelType << endl;
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "injectionModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<InjectionModel<CloudType>>(cstrIter()(dict, owner));
-}
+:
+    dict_(dict),
+    owner_(owner),
+    coeffDict_(dict.subOrEmptyDict(type + "Coeffs"))
+{}
 
 
 // ************************************************************************* //

@@ -11,12 +11,12 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "InjectionModel.H"
+#include "DustyCollisionModel.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::InjectionModel<CloudType>::InjectionModel
+Foam::DustyCollisionModel<CloudType>::DustyCollisionModel
 (
     const dictionary& dict,
     CloudType& owner,

@@ -9,23 +9,23 @@ License
     This file is part of dustyFoam, distributed under the GNU General Public
     License v3 or later, like the OpenFOAM it builds on.
 Class
-    Foam::NoCollision
+    Foam::NoDustyInjection
 
 Description
-    No particle-particle collisions (the dilute limit; the paper's
-    alpha_p = 1e-4 case).
+    No injection: the cloud holds only the parcels it read (a restart, or
+    parcels written by another tool).
 
 Usage
     \verbatim
-    collisionModel none;
+    injectionModel none;
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef NoCollision_H
-#define NoCollision_H
+#ifndef NoDustyInjection_H
+#define NoDustyInjection_H
 
-#include "CollisionModel.H"
+#include "DustyInjectionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -33,22 +33,24 @@ namespace Foam
 {
 
 template<class CloudType>
-class NoCollision
+class NoDustyInjection
 :
-    public CollisionModel<CloudType>
+    public DustyInjectionModel<CloudType>
 {
 public:
 
     TypeName("none");
 
-    NoCollision(const dictionary& dict, CloudType& cloud)
+    NoDustyInjection(const dictionary& dict, CloudType& cloud)
     :
-        CollisionModel<CloudType>(dict, cloud, typeName)
+        DustyInjectionModel<CloudType>(dict, cloud, typeName)
     {}
 
-    virtual ~NoCollision() = default;
+    virtual ~NoDustyInjection() = default;
 
-    virtual void collide() {}
+    virtual void inject() {}
+
+    virtual bool finished() const { return true; }
 };
 
 } // End namespace Foam

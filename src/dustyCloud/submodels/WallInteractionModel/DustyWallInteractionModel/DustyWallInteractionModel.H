@@ -10,7 +10,7 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 
 Class
-    Foam::WallInteractionModel
+    Foam::DustyWallInteractionModel
 
 Description
     Base of the wall-interaction models: what a parcel does when it
@@ -29,13 +29,13 @@ Description
     coefficients are in the sub-dictionary <model>Coeffs.
 
 SourceFiles
-    WallInteractionModel.C
+    DustyWallInteractionModel.C
     WallInteractionModelNew.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef WallInteractionModel_H
-#define WallInteractionModel_H
+#ifndef DustyWallInteractionModel_H
+#define DustyWallInteractionModel_H
 
 #include "IOdictionary.H"
 #include "autoPtr.H"
@@ -48,11 +48,11 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class WallInteractionModel Declaration
+                         Class DustyWallInteractionModel Declaration
 \*---------------------------------------------------------------------------*/
 
 template<class CloudType>
-class WallInteractionModel
+class DustyWallInteractionModel
 {
 protected:
 
@@ -71,12 +71,12 @@ protected:
 public:
 
     //- Runtime type information
-    TypeName("WallInteractionModel");
+    TypeName("DustyWallInteractionModel");
 
     declareRunTimeSelectionTable
     (
         autoPtr,
-        WallInteractionModel,
+        DustyWallInteractionModel,
         dictionary,
         (
             const dictionary& dict,
@@ -89,7 +89,7 @@ public:
     // Constructors
 
         //- Construct from the cloud's properties, the cloud and the type
-        WallInteractionModel
+        DustyWallInteractionModel
         (
             const dictionary& dict,
             CloudType& owner,
@@ -98,7 +98,7 @@ public:
 
 
     //- Selector
-    static autoPtr<WallInteractionModel<CloudType>> New
+    static autoPtr<DustyWallInteractionModel<CloudType>> New
     (
         const dictionary& dict,
         CloudType& owner
@@ -106,7 +106,7 @@ public:
 
 
     //- Destructor
-    virtual ~WallInteractionModel() = default;
+    virtual ~DustyWallInteractionModel() = default;
 
 
     // Member Functions
@@ -143,18 +143,18 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-#define makeWallInteractionModel(CloudType)                                                   \
+#define makeDustyWallInteractionModel(CloudType)                                                   \
                                                                                \
-    defineNamedTemplateTypeNameAndDebug(WallInteractionModel<CloudType>, 0);                  \
+    defineNamedTemplateTypeNameAndDebug(DustyWallInteractionModel<CloudType>, 0);                  \
                                                                                \
-    defineTemplateRunTimeSelectionTable(WallInteractionModel<CloudType>, dictionary);
+    defineTemplateRunTimeSelectionTable(DustyWallInteractionModel<CloudType>, dictionary);
 
 
-#define makeWallInteractionModelType(SS, CloudType)                                           \
+#define makeDustyWallInteractionModelType(SS, CloudType)                                           \
                                                                                \
     defineNamedTemplateTypeNameAndDebug(SS<CloudType>, 0);                     \
                                                                                \
-    WallInteractionModel<CloudType>::                                                         \
+    DustyWallInteractionModel<CloudType>::                                                         \
         adddictionaryConstructorToTable<SS<CloudType>>                         \
             add##SS##CloudType##ConstructorToTable_;
 
@@ -162,8 +162,8 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #ifdef NoRepository
-    #include "WallInteractionModel.C"
-    #include "WallInteractionModelNew.C"
+    #include "DustyWallInteractionModel.C"
+    #include "DustyWallInteractionModelNew.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

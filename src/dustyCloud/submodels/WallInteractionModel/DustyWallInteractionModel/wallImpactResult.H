@@ -14,7 +14,7 @@ Class
 
 Description
     The record of one parcel's impact on a wall, per real particle: what the
-    wall-interaction model did (WallInteractionModel::impact) and what the
+    wall-interaction model did (DustyWallInteractionModel::impact) and what the
     cloud functions sample (wall statistics, erosion, face maps).
 
     The kinetic energies include rotation, E = m|U|^2/2 + omega.J.omega/2

@@ -11,12 +11,12 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "CollisionModel.H"
+#include "DustyWallInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::CollisionModel<CloudType>::CollisionModel
+Foam::DustyWallInteractionModel<CloudType>::DustyWallInteractionModel
 (
     const dictionary& dict,
     CloudType& owner,
@@ -27,6 +27,33 @@ Foam::CollisionModel<CloudType>::CollisionModel
     owner_(owner),
     coeffDict_(dict.subOrEmptyDict(type + "Coeffs"))
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::wallImpactResult Foam::DustyWallInteractionModel<CloudType>::impact
+(
+    typename CloudType::parcelType& p,
+    const vector& nw
+)
+{
+    wallImpactResult r;
+    r.Uin = p.U();
+    r.omegaIn = p.omega();
+    r.mass = owner_.mass(p);
+    r.Ein = owner_.kineticEnergy(p);
+
+    r.nContacts = 0;
+    r.keep = correct(p, nw, r.nContacts);
+    p.nContacts() = r.nContacts;
+
+    r.Uout = r.keep ? p.U() : vector::zero;
+    r.omegaOut = r.keep ? p.omega() : vector::zero;
+    r.Eout = r.keep ? owner_.kineticEnergy(p) : 0;
+    r.impulse = r.mass*(r.Uout - r.Uin);
+    return r;
+}
 
 
 // ************************************************************************* //

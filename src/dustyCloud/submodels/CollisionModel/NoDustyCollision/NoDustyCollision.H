@@ -9,23 +9,23 @@ License
     This file is part of dustyFoam, distributed under the GNU General Public
     License v3 or later, like the OpenFOAM it builds on.
 Class
-    Foam::NoInjection
+    Foam::NoDustyCollision
 
 Description
-    No injection: the cloud holds only the parcels it read (a restart, or
-    parcels written by another tool).
+    No particle-particle collisions (the dilute limit; the paper's
+    alpha_p = 1e-4 case).
 
 Usage
     \verbatim
-    injectionModel none;
+    collisionModel none;
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef NoInjection_H
-#define NoInjection_H
+#ifndef NoDustyCollision_H
+#define NoDustyCollision_H
 
-#include "InjectionModel.H"
+#include "DustyCollisionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -33,24 +33,22 @@ namespace Foam
 {
 
 template<class CloudType>
-class NoInjection
+class NoDustyCollision
 :
-    public InjectionModel<CloudType>
+    public DustyCollisionModel<CloudType>
 {
 public:
 
     TypeName("none");
 
-    NoInjection(const dictionary& dict, CloudType& cloud)
+    NoDustyCollision(const dictionary& dict, CloudType& cloud)
     :
-        InjectionModel<CloudType>(dict, cloud, typeName)
+        DustyCollisionModel<CloudType>(dict, cloud, typeName)
     {}
 
-    virtual ~NoInjection() = default;
+    virtual ~NoDustyCollision() = default;
 
-    virtual void inject() {}
-
-    virtual bool finished() const { return true; }
+    virtual void collide() {}
 };
 
 } // End namespace Foam

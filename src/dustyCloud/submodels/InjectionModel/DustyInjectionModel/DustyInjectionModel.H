@@ -10,25 +10,26 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 
 Class
-    Foam::CollisionModel
+    Foam::DustyInjectionModel
 
 Description
-    Base of the particle-particle collision models (sect. 5): called once
-    per time step after the parcels moved.
+    Base of the injection models: they add parcels to the cloud. A model
+    keeps whatever it needs for a restart in the cloud's state dictionary
+    (uniform/lagrangian/<cloud>/<cloud>State).
 
-    Models: none, dsmc (Bird's no-time-counter with rough spheres).
+    Models: none, cloudBlock (Fig. 8), patchInflow, maxwellianBox.
 
-    Selected by the entry collisionModel of the cloud's properties; a model's
+    Selected by the entry injectionModel of the cloud's properties; a model's
     coefficients are in the sub-dictionary <model>Coeffs.
 
 SourceFiles
-    CollisionModel.C
-    CollisionModelNew.C
+    DustyInjectionModel.C
+    InjectionModelNew.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef CollisionModel_H
-#define CollisionModel_H
+#ifndef DustyInjectionModel_H
+#define DustyInjectionModel_H
 
 #include "IOdictionary.H"
 #include "autoPtr.H"
@@ -40,11 +41,11 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class CollisionModel Declaration
+                         Class DustyInjectionModel Declaration
 \*---------------------------------------------------------------------------*/
 
 template<class CloudType>
-class CollisionModel
+class DustyInjectionModel
 {
 protected:
 
@@ -63,12 +64,12 @@ protected:
 public:
 
     //- Runtime type information
-    TypeName("CollisionModel");
+    TypeName("DustyInjectionModel");
 
     declareRunTimeSelectionTable
     (
         autoPtr,
-        CollisionModel,
+        DustyInjectionModel,
         dictionary,
         (
             const dictionary& dict,
@@ -81,7 +82,7 @@ public:
     // Constructors
 
         //- Construct from the cloud's properties, the cloud and the type
-        CollisionModel
+        DustyInjectionModel
         (
             const dictionary& dict,
             CloudType& owner,
@@ -90,7 +91,7 @@ public:
 
 
     //- Selector
-    static autoPtr<CollisionModel<CloudType>> New
+    static autoPtr<DustyInjectionModel<CloudType>> New
     (
         const dictionary& dict,
         CloudType& owner
@@ -98,7 +99,7 @@ public:
 
 
     //- Destructor
-    virtual ~CollisionModel() = default;
+    virtual ~DustyInjectionModel() = default;
 
 
     // Member Functions
@@ -108,11 +109,20 @@ public:
         const dictionary& dict() const { return dict_; }
         const dictionary& coeffDict() const { return coeffDict_; }
 
-        //- Collide the parcels of the current time step
-        virtual void collide() = 0;
+        //- Inject the parcels of the current time step
+        virtual void inject() = 0;
 
-        //- Write the model's fields and state at a write time (the state
-        //  for a restart goes into the cloud's state dictionary)
+        //- True when no more parcels will come (on this rank)
+        virtual bool finished() const = 0;
+
+        //- Check what the injection will make (e.g. draw the candidates
+        //  and check their sizes) without injecting (dustyParcelFoam
+        //  -checkInputs)
+        virtual void check()
+        {}
+
+        //- Put the model's restart state into the cloud's state dictionary
+        //  (called before the cloud writes it)
         virtual void write() const
         {}
 };
@@ -124,18 +134,18 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-#define makeCollisionModel(CloudType)                                                   \
+#define makeDustyInjectionModel(CloudType)                                                   \
                                                                                \
-    defineNamedTemplateTypeNameAndDebug(CollisionModel<CloudType>, 0);                  \
+    defineNamedTemplateTypeNameAndDebug(DustyInjectionModel<CloudType>, 0);                  \
                                                                                \
-    defineTemplateRunTimeSelectionTable(CollisionModel<CloudType>, dictionary);
+    defineTemplateRunTimeSelectionTable(DustyInjectionModel<CloudType>, dictionary);
 
 
-#define makeCollisionModelType(SS, CloudType)                                           \
+#define makeDustyInjectionModelType(SS, CloudType)                                           \
                                                                                \
     defineNamedTemplateTypeNameAndDebug(SS<CloudType>, 0);                     \
                                                                                \
-    CollisionModel<CloudType>::                                                         \
+    DustyInjectionModel<CloudType>::                                                         \
         adddictionaryConstructorToTable<SS<CloudType>>                         \
             add##SS##CloudType##ConstructorToTable_;
 
@@ -143,8 +153,8 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #ifdef NoRepository
-    #include "CollisionModel.C"
-    #include "CollisionModelNew.C"
+    #include "DustyInjectionModel.C"
+    #include "DustyInjectionModelNew.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
