@@ -574,13 +574,19 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
         plt.close(fig)
 
     if "b" in res:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = plt.subplots(figsize=(7, 4.4))
         labels, vals = [], []
         for key, v in res["b"].items():
-            labels.append(key.replace("/", "\n") + " μm")
+            labels.append(key.replace("dusty-", "").replace("-", "\n").replace("/", "\n") + " μm")
             vals.append(v["us_per_ps"])  # type: ignore[index]
-        ax.bar(range(len(vals)), vals, color="tab:blue")
+        colours = ["tab:gray" if "stock" in k else "tab:orange" if "baseline" in k else "tab:blue"
+                   for k in res["b"]]
+        ax.bar(range(len(vals)), vals, color=colours)
+        for i, val in enumerate(vals):
+            ax.text(i, val, f"{val:.2f}", ha="center", va="bottom", fontsize=7)
         ax.set_xticks(range(len(vals)), labels, fontsize=7)
+        ax.set_title("stock uncoupledKinematicParcelFoam (grey), dustyParcelFoam (blue; orange: --baseline build)",
+                     fontsize=7)
         ax.axhline(1.0, color="k", ls="--", lw=0.8, label="1e6 parcel-steps/s")
         ax.set_ylabel("CPU μs per parcel-step")
         ax.legend()

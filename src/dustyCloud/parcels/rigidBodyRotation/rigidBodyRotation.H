@@ -50,6 +50,9 @@ Description
     maxStepAngle is divided into equal parts (Newton's convergence, not
     accuracy).
 
+    predict() gives the first-order estimate of the spin after dt that the
+    exponential midpoint's predictor needs (no Newton solve).
+
     Header only: used by DustyParcel::move (non-spherical parcels; spheres
     keep the scalar exponential step) and by tests/unit/Test-rigidBodySpin.
 
@@ -184,6 +187,34 @@ public:
                         OmegaB[i] + (omegaB[i] - OmegaB[i])*exp(-kB[i]*dt);
                 }
             }
+        }
+
+        //- A first-order estimate of the world-frame angular velocity
+        //  after dt (the exponential midpoint's predictor): the torque
+        //  exactly per axis, the gyroscopic term by one explicit step. A
+        //  turn |omega| dt beyond maxStepAngle is not resolved by the step
+        //  anyway: then the angular velocity itself
+        static inline vector predict
+        (
+            const vector& J,
+            const vector& kB,
+            const vector& Omega,
+            const vector& omega,
+            const quaternion& q,
+            const scalar dt
+        )
+        {
+            if (mag(omega)*dt > maxStepAngle)
+            {
+                return omega;
+            }
+            vector omegaB(q.invTransform(omega));
+            const vector gyro
+            (
+                cmptDivide(vector(cmptMultiply(J, omegaB)) ^ omegaB, J)
+            );
+            relax(kB, q.invTransform(Omega), omegaB, dt);
+            return q.transform(omegaB + dt*gyro);
         }
 
         //- One step of dt: world-frame angular velocity omega and gas

@@ -115,19 +115,15 @@ bool Foam::DustyParcel<ParcelType>::move
 
         const vector dU0 = k*(gas.U - U_) + aM;
         const vector Uh = U_ + dU0*(0.5*h)*phi1(0.5*h*k);
-        vector omegah(omega_);
-        if (shape_)
-        {
-            quaternion qh(orientation_);
-            rigidBodyRotation::step
+        const vector omegah
+        (
+            shape_
+          ? rigidBodyRotation::predict
             (
-                J, kOmega*rateFactors, gas.Omega, omegah, qh, 0.5*h
-            );
-        }
-        else
-        {
-            omegah += kOmega*(gas.Omega - omega_)*(0.5*h)*phi1(0.5*h*kOmega);
-        }
+                J, kOmega*rateFactors, gas.Omega, omega_, orientation_, 0.5*h
+            )
+          : omega_ + kOmega*(gas.Omega - omega_)*(0.5*h)*phi1(0.5*h*kOmega)
+        );
 
         cloud.rates(p, gas, Uh, omegah, k, aM, kOmega);
 
