@@ -51,11 +51,28 @@ Foam::thetaBins::thetaBins(const polyMesh& mesh, const dictionary& dict)
     }
     stagnationDirection_.normalise();
 
-    const polyBoundaryMesh& bm = mesh.boundaryMesh();
+    patches_ = selectPatches(mesh.boundaryMesh(), dict);
+
+    forAll(patches_, slot)
+    {
+        patchSlot_[patches_[slot]] = slot;
+    }
+
+    nBins_ = label(ceil(180/binWidth_ - SMALL));
+}
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::labelList Foam::thetaBins::selectPatches
+(
+    const polyBoundaryMesh& bm,
+    const dictionary& dict
+)
+{
     if (dict.found("patches"))
     {
         const wordRes names(dict.get<wordRes>("patches"));
-        const labelList ids(bm.patchSet(names).sortedToc());
         for (const wordRe& n : names)
         {
             if (bm.findPatchID(n) < 0 && !n.isPattern())
@@ -65,27 +82,18 @@ Foam::thetaBins::thetaBins(const polyMesh& mesh, const dictionary& dict)
                     << " patches are " << bm.names() << exit(FatalIOError);
             }
         }
-        patches_ = ids;
+        return bm.patchSet(names).sortedToc();
     }
-    else
+
+    DynamicList<label> walls;
+    forAll(bm, patchi)
     {
-        DynamicList<label> walls;
-        forAll(bm, patchi)
+        if (isA<wallPolyPatch>(bm[patchi]))
         {
-            if (isA<wallPolyPatch>(bm[patchi]))
-            {
-                walls.append(patchi);
-            }
+            walls.append(patchi);
         }
-        patches_.transfer(walls);
     }
-
-    forAll(patches_, slot)
-    {
-        patchSlot_[patches_[slot]] = slot;
-    }
-
-    nBins_ = label(ceil(180/binWidth_ - SMALL));
+    return labelList(std::move(walls));
 }
 
 

@@ -72,6 +72,17 @@ public:
         thetaBins(const polyMesh& mesh, const dictionary& dict);
 
 
+    // Static Member Functions
+
+        //- The patches of entry patches of dict (names or patterns; a name
+        //  not in the mesh is refused), default all wall patches
+        static labelList selectPatches
+        (
+            const polyBoundaryMesh& bm,
+            const dictionary& dict
+        );
+
+
     // Member Functions
 
         //- The sampled patches

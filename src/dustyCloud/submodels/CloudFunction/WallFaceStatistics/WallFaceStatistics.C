@@ -12,7 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "WallFaceStatistics.H"
-#include "wallPolyPatch.H"
+#include "thetaBins.H"
 #include "unitConversion.H"
 #include "surfaceFields.H"
 
@@ -42,33 +42,7 @@ Foam::WallFaceStatistics<CloudType>::WallFaceStatistics
     sums_(owner.mesh(), name, sumNames),
     startTime_(owner.mesh().time().startTime().value())
 {
-    const polyBoundaryMesh& bm = owner.mesh().boundaryMesh();
-    if (dict.found("patches"))
-    {
-        const wordRes names(dict.get<wordRes>("patches"));
-        for (const wordRe& n : names)
-        {
-            if (bm.findPatchID(n) < 0 && !n.isPattern())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "patch " << n << " of entry patches not in the mesh;"
-                    << " patches are " << bm.names() << exit(FatalIOError);
-            }
-        }
-        patches_ = bm.patchSet(names).sortedToc();
-    }
-    else
-    {
-        DynamicList<label> walls;
-        forAll(bm, patchi)
-        {
-            if (isA<wallPolyPatch>(bm[patchi]))
-            {
-                walls.append(patchi);
-            }
-        }
-        patches_.transfer(walls);
-    }
+    patches_ = thetaBins::selectPatches(owner.mesh().boundaryMesh(), dict);
     for (const label patchi : patches_)
     {
         sampled_[patchi] = true;
