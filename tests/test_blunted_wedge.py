@@ -73,6 +73,7 @@ def wedge_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.mark.slow
+@pytest.mark.finegas  # the gas run costs ~20 CPU minutes: beyond the suite's budget
 def test_run_passes_its_references(wedge_run: Path) -> None:
     summary = json.loads((wedge_run / "postProcessing" / "wedgeSummary.json").read_text())
     gas = summary["gas"]
@@ -86,6 +87,7 @@ def test_run_passes_its_references(wedge_run: Path) -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.finegas  # the gas run costs ~20 CPU minutes: beyond the suite's budget
 def test_flank_pressure_approaches_the_sharp_wedge(wedge_run: Path) -> None:
     """Behind the shoulder's recompression (about 2 R_n) the wall pressure falls towards the
     sharp wedge's from above, within 2 % from FLANK_START on and within 5 % from 10 R_n."""

@@ -62,7 +62,8 @@ def test_spheres_accounted_for_and_energy_loss(cylinder: Path) -> None:
     set_cloud(cylinder, wallInteraction="sphereRebound")
     run(["./Allrun"], cwd=cylinder)
     pictures = sorted((cylinder / "postProcessing" / "pictures").glob("*.png"))
-    assert len(pictures) == 2 and all(p.stat().st_size > 10_000 for p in pictures)
+    names = sorted(p.stem.split("_")[0] for p in pictures)
+    assert names == ["energy", "erosion", "mach"] and all(p.stat().st_size > 10_000 for p in pictures)
     c = P.read_counters(cylinder / "log.dustyParcelFoam")
     assert c["injected"] == 1500 and c["lost"] == 0 and c["in_flight"] == 0
     assert c["escaped"] + c["deposited"] == c["injected"]

@@ -30,7 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from dustyfoam.foamrun import PROJECT_DIR  # noqa: E402
-from dustyfoam.particles import read_counters, read_wall_statistics, time_dirs  # noqa: E402
+from dustyfoam.particles import read_counters, read_wall_statistics, summary_complete, time_dirs  # noqa: E402
 
 PARTICLES = PROJECT_DIR / "tutorials" / "cylinderM3" / "particles"
 
