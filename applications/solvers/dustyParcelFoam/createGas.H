@@ -57,6 +57,27 @@ for (const word& name : wordList({"U", "T", "p"}))
     }
 }
 
+// T and p positive before the thermo sees them (it aborts on T <= 0)
+for (const word& name : wordList({"T", "p"}))
+{
+    const volScalarField f
+    (
+        IOobject
+        (
+            name, runTime.timeName(), mesh, IOobject::MUST_READ,
+            IOobject::NO_WRITE, false
+        ),
+        mesh
+    );
+    if (gMin(f.primitiveField()) <= 0)
+    {
+        FatalIOErrorInFunction(frozenGasDict)
+            << "gas field " << name << " of time " << gasTimeName
+            << " is not positive (min " << gMin(f.primitiveField()) << ")"
+            << exit(FatalIOError);
+    }
+}
+
 autoPtr<psiThermo> pThermo(psiThermo::New(mesh));
 psiThermo& thermo = pThermo();
 thermo.T().writeOpt() = IOobject::NO_WRITE;
