@@ -36,9 +36,10 @@ from dustyfoam.foamrun import run
 
 CASE = "cylinderM3/particles"
 RADIUS = 0.01  # the cylinder's [m]
-# The mesh's wall is a polygon of 1 deg facets: its chords lie up to
-# R (1 - cos 0.5 deg) = 3.8e-5 R inside the circle
-WALL_SAGITTA = 5e-5
+# The coarse mesh's wall is a polygon of 1.5 deg facets (120 over the half
+# circle): its chords lie up to R (1 - cos 0.75 deg) = 8.57e-5 R inside the
+# circle, where a parcel on the wall face is
+WALL_SAGITTA = 9e-5
 GAS_MAX_SPEED = 620.0  # free stream 600 m/s, the frozen field never exceeds it by much
 
 
