@@ -1,25 +1,13 @@
 /*---------------------------------------------------------------------------*\
   =========                 |
-  \\      /  F ield         | dustyFoam: dusty-gas flow on OpenFOAM v1912
-   \\    /   O peration     |
-    \\  /    A nd           | Copyright (C) 2026 dustyFoam authors
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
 License
-    This file is part of dustyFoam, built on OpenFOAM.
-
-    OpenFOAM is free software: you can redistribute it and/or modify it
-    under the terms of the GNU General Public License as published by
-    the Free Software Foundation, either version 3 of the License, or
-    (at your option) any later version.
-
-    OpenFOAM is distributed in the hope that it will be useful, but WITHOUT
-    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
-    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
-    for more details.
-
-    You should have received a copy of the GNU General Public License
-    along with OpenFOAM.  If not, see <http://www.gnu.org/licenses/>.
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
 
 Description
     One stage of dustyCentralFoam: q = q^n - alpha dt R(q_previous stage)

@@ -115,20 +115,6 @@ void Foam::wallStatistics::record
 }
 
 
-Foam::label Foam::wallStatistics::nImpactsTotal() const
-{
-    scalar n = 0;
-    forAll(sums_, slot)
-    {
-        for (label bin = 0; bin < bins_.nBins(); ++bin)
-        {
-            n += sums_[slot][bin*NSUMS + PARCELS];
-        }
-    }
-    return label(returnReduce(n, sumOp<scalar>()));
-}
-
-
 void Foam::wallStatistics::writeState(dictionary& dict, const bool total) const
 {
     forAll(bins_.patches(), slot)

@@ -140,9 +140,6 @@ public:
             const scalar w
         );
 
-        //- Parcel impacts on all ranks
-        label nImpactsTotal() const;
-
         //- Raw sums for the restart state: this rank's, or the totals over
         //  all ranks (collective)
         void writeState(dictionary& dict, const bool total) const;
