@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 from dataclasses import dataclass
@@ -430,3 +431,264 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+# --------------------------------------------------------------------------- #
+# The claims table's pictures (dustyfoam.claims): several seeds, error bands
+# --------------------------------------------------------------------------- #
+
+
+def _caption(fig: plt.Figure, text: str, bottom: float = 0.06) -> None:
+    fig.text(0.5, 0.01, text, ha="center", va="bottom", fontsize=8, wrap=True)
+    fig.tight_layout(rect=(0, bottom, 1, 0.97))
+
+
+def mach_particles_panels(panels: dict[str, Path], out: Path, caption: str, time: float | None = None,
+                          ncols: int = 4, x_max_mm: float = 2.0) -> Path:
+    """The Mach field with the parcels of several cases side by side (Fig. 9's
+    eight panels): one colour scale, axes in mm, a 5 mm scale bar, a legend per
+    panel; all at the same time (default: the first case's busiest time)."""
+    cases = [Path(c) for c in panels.values()]
+    t = busiest_time(cases[0]) if time is None else time
+    points, tri, mach = _mach_slice(cases[0])
+    nrows = int(math.ceil(len(panels) / ncols))
+    width_mm = min(np.ptp(points[:, 0]) * 1e3, x_max_mm - points[:, 0].min() * 1e3)
+    height_mm = np.ptp(points[:, 1]) * 1e3
+    w = 3.0
+    fig, axes = plt.subplots(nrows, ncols, figsize=(w * ncols + 1.2, 0.8 * w * height_mm / width_mm * nrows + 0.9),
+                             squeeze=False, layout="constrained")
+    radius_mm = 0.5e3 * _number(cases[0], "caseParameters", "D", 0.02)
+    shade = None
+    for k, (label, case) in enumerate(panels.items()):
+        ax = axes[k // ncols][k % ncols]
+        shade = ax.tripcolor(points[:, 0] * 1e3, points[:, 1] * 1e3, tri, facecolors=mach, cmap="viridis",
+                             shading="flat", rasterized=True, vmin=0, vmax=float(mach.max()))
+        ax.add_patch(plt.Circle((0, 0), radius_mm, fill=True, fc="0.85", ec="black", lw=0.8))
+        x, impacts = parcels_at(Path(case), t)
+        _draw_parcels(ax, x, impacts)
+        _scale_bar(ax)
+        ax.set_aspect("equal")
+        ax.set_xlim(points[:, 0].min() * 1e3, x_max_mm)
+        ax.set_ylim(points[:, 1].min() * 1e3, points[:, 1].max() * 1e3)
+        ax.set_title(label, fontsize=8.5)
+        ax.tick_params(labelsize=7)
+        ax.set_xlabel("x [mm]", fontsize=7.5)
+        ax.set_ylabel("y [mm]", fontsize=7.5)
+        if len(x):
+            ax.legend(loc="upper left", fontsize=5.5, markerscale=3, framealpha=0.8)
+    for k in range(len(panels), nrows * ncols):
+        axes[k // ncols][k % ncols].set_visible(False)
+    if shade is not None:
+        fig.colorbar(shade, ax=axes[:, -1].tolist(), label="Mach number of the gas", shrink=0.6)
+    fig.get_layout_engine().set(rect=(0, 0.06 / nrows, 1, 1 - 0.01))
+    import textwrap
+
+    fig.text(0.5, 0.002, textwrap.fill(f"t = {t * 1e3:g} ms. {caption}", 40 * ncols), ha="center", va="bottom",
+             fontsize=8)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return out
+
+
+def energy_loss_seeds_plot(groups: dict[str, list[Path]], out: Path, caption: str, theta_max: float = 90.0,
+                           styles: dict[str, str] | None = None) -> Path:
+    """Delta E/E(theta) as the fraction of the incoming energy (Fig. 10): the mean
+    over the seeds of each group with a band of +-1 standard error over the seeds."""
+    fig, ax = plt.subplots(figsize=(7.2, 4.8))
+    for label, cases in groups.items():
+        curves = [energy_loss_per_incoming(Path(c)) for c in cases]
+        theta = curves[0][0]
+        a = np.array([c[1] for c in curves])
+        mean = a.mean(axis=0)
+        se = a.std(axis=0, ddof=1) / math.sqrt(len(a)) if len(a) > 1 else np.zeros_like(mean)
+        ok = theta <= theta_max
+        (line,) = ax.plot(theta[ok], mean[ok], (styles or {}).get(label, "o-"), ms=3, label=f"{label} ({len(a)} seeds)")
+        ax.fill_between(theta[ok], (mean - se)[ok], (mean + se)[ok], color=line.get_color(), alpha=0.25, lw=0)
+    ax.set_xlabel(r"$\theta$ from the stagnation point [deg]")
+    ax.set_ylabel(r"$\Delta E/E$: energy taken by the wall / incoming energy")
+    ax.set_xlim(0, theta_max)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("wall energy loss per theta bin, mean over the seeds, band ±1 s.e.", fontsize=9)
+    _caption(fig, caption)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def lognormal_plot(out: Path, caption: str, sigmas: tuple[float, ...] = (1.2, 1.728), d_pm_um: float = 10.0) -> Path:
+    """Fig. 11: the lognormal laws of eq. (20) (natural logarithms, d_g = d_pm exp(ln^2 sigma))."""
+    d = np.linspace(0.05, 40, 800)
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for sigma in sigmas:
+        s = math.log(sigma)
+        dg = d_pm_um * math.exp(s * s)
+        g = np.exp(-((np.log(d) - math.log(dg)) / (math.sqrt(2) * s)) ** 2) / (math.sqrt(2 * math.pi) * d * s)
+        ax.plot(d, g, label=rf"$\sigma$ = {sigma:g}, $d_{{pm}}$ = {d_pm_um:g} $\mu$m, $d_g$ = {dg:.3g} $\mu$m")
+    ax.axvline(d_pm_um, color="0.5", ls=":", lw=1, label="most probable size")
+    ax.set_xlabel(r"particle size $d_p$ [$\mu$m]")
+    ax.set_ylabel(r"$g_\infty(d_p)$ [1/$\mu$m]")
+    ax.set_xlim(0, 40)
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    ax.set_title("Lognormal size laws of the initial cloud (eq. 20)", fontsize=9)
+    _caption(fig, caption)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def rebound_ratios_plot(directories: list[Path], kind: str, out: Path, caption: str) -> Path:
+    """Figs. 4 (``kind`` 'mean') and 5 ('mode'): V+/V-, v+/V-, u+/V- against alpha1
+    per shape, the mean over the seeds' runs with ±1 standard-error bars."""
+    from dustyfoam import rebound as R
+
+    runs = [R.read_summary(d) for d in directories]
+    fig, axes = plt.subplots(1, 3, figsize=(12.5, 4.3))
+    labels = {"V": r"$|V_p^+|/|V_p^-|$", "v": r"$v_p^+/|V_p^-|$ (normal)", "u": r"$u_p^+/|V_p^-|$ (tangential)"}
+    alphas = R.angles(runs[0])
+    for ax, q in zip(axes, "Vvu"):
+        for k, shape in enumerate(R.SHAPES):
+            a = np.array([[getattr(R.row(rows, x, shape), f"{kind}_{q}") for x in alphas] for rows in runs])
+            if kind == "mode" and shape == "sphere":  # deterministic: the exact value, not a bin centre
+                a = np.array([[getattr(R.row(rows, x, shape), f"mean_{q}") for x in alphas] for rows in runs])
+            se = a.std(axis=0, ddof=1) / math.sqrt(len(a)) if len(a) > 1 else np.zeros(len(alphas))
+            ax.errorbar(alphas, a.mean(axis=0), yerr=se, marker="os^v"[k], ms=4, capsize=2, lw=1, label=shape)
+        ax.set_xlabel(r"impact angle $\alpha_1$ [deg] (90 = normal)")
+        ax.set_ylabel(labels[q])
+        ax.set_xlim(0, 92)
+        if ax.get_ylim()[0] >= -0.05:
+            ax.set_ylim(bottom=0)
+        ax.axhline(0, color="0.4", lw=0.6)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8, title="shape", title_fontsize=8)
+    what = "Mean" if kind == "mean" else "Most probable"
+    fig.suptitle(f"{what} rebound velocity ratios (Fig. {4 if kind == 'mean' else 5}), "
+                 f"{len(runs)} seeds, bars ±1 s.e.", fontsize=10)
+    _caption(fig, caption, bottom=0.07)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def indicatrices_plot(directories: list[Path], out: Path, caption: str) -> Path:
+    """Fig. 7: F(alpha2) of the non-spherical mixture per alpha1 as half-polar
+    plots, mean over the seeds with a ±1 s.e. band; the incident direction and
+    the sphere's rebound direction marked; radial labels on every panel."""
+    from dustyfoam import rebound as R
+
+    rows = R.read_summary(directories[0])
+    alphas = R.angles(rows)
+    ncols = min(3, len(alphas))
+    nrows = int(math.ceil(len(alphas) / ncols))
+    fig, axes = plt.subplots(nrows, ncols, figsize=(4.4 * ncols, 2.9 * nrows + 0.8),
+                             subplot_kw={"projection": "polar"}, squeeze=False)
+    for k, a in enumerate(alphas):
+        ax = axes[k // ncols][k % ncols]
+        curves = []
+        for d in directories:
+            ind = R.read_indicatrix2d(d, a)
+            curves.append(R.combine(ind, tuple(s for s in R.SHAPES[1:] if s in ind)))
+        a2 = curves[0][0]
+        F = np.array([c[1] for c in curves])
+        mean = F.mean(axis=0)
+        se = F.std(axis=0, ddof=1) / math.sqrt(len(F)) if len(F) > 1 else np.zeros_like(mean)
+        top = 1.15 * float((mean + se).max()) if mean.max() > 0 else 1.0
+        ax.plot(np.radians(a2), mean, "b-", lw=1, label=r"F($\alpha_2$), non-spherical")
+        ax.fill_between(np.radians(a2), mean - se, mean + se, color="b", alpha=0.3, lw=0)
+        ax.plot([math.radians(180 - a)] * 2, [0, top], "k-", lw=1.5, label="incident direction")
+        sphere = R.sphere_rebound_angle_deg(rows, a)
+        if sphere is not None:
+            ax.plot([math.radians(sphere)] * 2, [0, top], "r:", lw=1.5, label="sphere's rebound")
+        ax.set_rlim(0, top)
+        ticks = np.linspace(0, top, 4)[1:]
+        ax.set_rticks(ticks)
+        ax.set_yticklabels([f"{v:.2g}" for v in ticks], fontsize=7)
+        ax.set_rlabel_position(90)
+        ax.set_thetamin(0)
+        ax.set_thetamax(180)
+        ax.set_xticks(np.radians([0, 45, 90, 135, 180]))
+        ax.tick_params(axis="x", labelsize=7)
+        ax.set_title(rf"$\alpha_1$ = {a:g}$^\circ$ (F in 1/rad)", fontsize=9)
+    for k in range(len(alphas), nrows * ncols):
+        axes[k // ncols][k % ncols].set_visible(False)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.suptitle(f"2D scattering indicatrices (Fig. 7), {len(directories)} seeds, band ±1 s.e.", fontsize=10)
+    _caption(fig, caption, bottom=0.08)
+    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.03), ncol=3, fontsize=8)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def claims_pictures(cases: dict[str, list[str]], out: Path, gas: str) -> dict[str, str]:
+    """The claims table's pictures from its runs (``dustyfoam.claims.run_all``'s
+    cases: ``cylinder:<reading>:<configuration>`` and ``rebound:<speed>:<tag>``
+    to the runs of each seed). Returns {file name: caption}."""
+    made: dict[str, str] = {}
+
+    def cyl(reading: str, config: str) -> list[Path]:
+        return [Path(c) for c in cases.get(f"cylinder:{reading}:{config}", [])]
+
+    for reading in sorted({k.split(":")[1] for k in cases if k.startswith("cylinder:")}):
+        tag = "" if reading == "default" else f"_{reading}"
+        first = {f"({'abcdefgh'[k]}) {s}s, {'no collisions' if c == 'none' else 'DSMC collisions'}":
+                 cyl(reading, f"{s}_{c}_1e-3")[0]
+                 for k, (c, s) in enumerate((c, s) for c in ("none", "dsmc")
+                                            for s in ("sphere", "ellipsoid", "cutPrism", "prism"))
+                 if cyl(reading, f"{s}_{c}_1e-3")}
+        if len(first) == 8:
+            name = f"fig9{tag}.png"
+            cap = (f"Fig. 9 ({reading} reading): 10 μm particles, b/a = c/a = 0.8, α_p∞ = 1e-3, top row without, "
+                   f"bottom row with DSMC collisions; incoming parcels black, rebounded ones by their wall impacts; "
+                   f"seed 1; {gas}")
+            mach_particles_panels(first, out / name, cap, time=2.2e-4)
+            made[name] = cap
+        groups = {f"{s}s, {'with' if c == 'dsmc' else 'without'} collisions, α {a}": cyl(reading, f"{s}_{c}_{a}")
+                  for s in ("sphere", "prism") for c, a in (("none", "1e-3"), ("dsmc", "1e-3"), ("dsmc", "1e-4"))}
+        groups = {k: v for k, v in groups.items() if v}
+        if groups:
+            name = f"fig10{tag}.png"
+            cap = f"Fig. 10 ({reading} reading): 10 μm spheres and prisms, α_p∞ = 1e-3 (and 1e-4 with collisions); {gas}"
+            styles = {k: ("s--" if "1e-4" in k else "o-") for k in groups}
+            energy_loss_seeds_plot(groups, out / name, cap, styles=styles)
+            made[name] = cap
+        mono, poly = cyl(reading, "prism_none_1e-3"), cyl(reading, "prism_sigma1.728_none_1e-3")
+        if mono and poly:
+            name = f"fig12{tag}.png"
+            cap = (f"Fig. 12 ({reading} reading): monosized (10 μm) against polydisperse (lognormal, d_pm = 10 μm, "
+                   f"σ = 1.728) prisms, no collisions, seed 1; {gas}")
+            mach_particles_panels({"(a) monosized prisms": mono[0], "(b) polydisperse prisms, σ = 1.728": poly[0]},
+                                  out / name, cap, time=2.2e-4, ncols=2)
+            made[name] = cap
+            name = f"fig12_energy{tag}.png"
+            energy_loss_seeds_plot({"monosized prisms": mono, "polydisperse prisms, σ = 1.728": poly},
+                                   out / name, cap.replace(", seed 1", ""))
+            made[name] = cap.replace(", seed 1", "") + ": wall energy loss"
+    cap = "Fig. 11: the lognormal laws of the polydisperse clouds (eq. 20), most probable size 10 μm"
+    made["fig11.png"] = cap
+    lognormal_plot(out / "fig11.png", cap)
+    for key, dirs in sorted(cases.items()):
+        if not key.startswith("rebound:"):
+            continue
+        _, speed, tag = key.split(":")
+        suffix = f"_{speed}" + ("" if tag == "default" else f"_{tag}")
+        paths = [Path(d) for d in dirs]
+        base = (f"the paper's validation mixture (four shapes in equal parts, b/a, c/b ~ N(0.8, 0.04²)), "
+                f"|V_p⁻| = {speed.removesuffix('ms')} m/s, Ω⁻ = 0, a_n {'A = 0.1, n = 0.61' if tag == 'default' else tag}, "
+                f"{len(paths)} seeds")
+        for kind, fig_no in (("mean", 4), ("mode", 5)):
+            name = f"fig{fig_no}{suffix}.png"
+            rebound_ratios_plot(paths, kind, out / name, f"Fig. {fig_no}: {base}")
+            made[name] = f"Fig. {fig_no}: {base}"
+        name = f"fig7{suffix}.png"
+        indicatrices_plot(paths, out / name, f"Fig. 7: {base}")
+        made[name] = f"Fig. 7: {base}"
+    return made

@@ -52,9 +52,19 @@ class Scenario:
 
     name: str
     entries: dict[str, str] = field(default_factory=dict)
+    """Entries of ``constant/cloudParameters`` (``a/b``: entry b of sub-dictionary a)."""
     end_time: float | None = None
     write_interval: float | None = None
     delta_t: float | None = None
+    properties: dict[str, str] = field(default_factory=dict)
+    """Entries of ``constant/cloudProperties``, e.g. the random streams
+    ``patchInflowCoeffs/seed`` and ``dsmcCoeffs/seed``."""
+
+
+def seed_properties(seed: int) -> dict[str, str]:
+    """The cloudProperties entries of one independent run: the injection's and
+    the collisions' random streams (every parcel's own stream derives from them)."""
+    return {"patchInflowCoeffs/seed": str(seed), "dsmcCoeffs/seed": str(seed)}
 
 
 def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
@@ -68,9 +78,12 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
         PARTICLES, case,
         ignore=shutil.ignore_patterns("log.*", "processor*", "postProcessing", "[0-9]*"),
     )
+    from dustyfoam import dictedit
+
     entries = {"gasCase": f'"{gas}"', "nParcels": str(parcels), **s.entries}
-    for key, value in entries.items():
-        _foam(["foamDictionary", "constant/cloudParameters", "-entry", key, "-set", value], case)
+    dictedit.set_entries(case, "constant/cloudParameters", list(entries.items()))
+    if s.properties:
+        dictedit.set_entries(case, "constant/cloudProperties", list(s.properties.items()))
     if s.end_time is not None:
         _foam(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", f"{s.end_time}"], case)
     if s.delta_t is not None:
