@@ -760,8 +760,11 @@ def markdown(records: list[dict[str, object]], meta: dict[str, object], pictures
         f"injection, the collisions and the rebound study). Parcels per cylinder run (N): {meta['parcels']}; "
         f"rebounds per angle, shape and seed: {meta['trials']}. Every value is the mean over the seeds ± its standard error "
         f"(s.e., the seeds' standard deviation / √seeds); rse = s.e./|value| (target ≤ {RSE_TARGET:.0%}). "
-        f"Made by `tutorials/cylinderM3/Allrun-figures` in {meta['wall_time_s']} s on {meta['jobs']} workers "
-        f"(load average {meta['load_before']} before, {meta['load_after']} after).", "",
+        f"This invocation of `tutorials/cylinderM3/Allrun-figures`: {meta['wall_time_s']} s wall, "
+        f"{meta.get('cpu_time_s', '?')} s CPU of its children, {meta['jobs']} workers (load average {meta['load_before']} "
+        f"before, {meta['load_after']} after); finished runs are reused, and the cylinder runs of the table took "
+        f"{meta.get('runs_wall_time_s', '?')} s of wall time in all when they were made (each case's "
+        f"`postProcessing/wallTime.txt`).", "",
         "| reading | claim | paper | key numbers (mean ± s.e. over the seeds) | verdict | rule |",
         "|---|---|---|---|---|---|",
     ]
@@ -820,6 +823,8 @@ def main(argv: list[str] | None = None) -> int:
         "parcels": {k: max(1, int(round(plan.parcels_scale * v))) for k, v in PARCELS.items()},
         "trials": plan.trials,
         "jobs": plan.jobs, "wall_time_s": round(time.perf_counter() - start, 1),
+        "runs_wall_time_s": round(sum(sum(v) for k, m in table.samples.items() if k.startswith("cylinder:")
+                                      for n, v in m.items() if n == "wall_time_s"), 1),
         "load_before": round(load0, 2), "load_after": round(os.getloadavg()[0], 2),
         "readings": {r.name: r.text for r in plan.readings},
         "cpu_time_s": round(sum(os.times()[2:4]), 1),
