@@ -1,7 +1,8 @@
 """The blunted-wedge gas case: its references, its dictionaries, and (slow) its run against them.
 
-The run (``slow``: the coarse gas, about 15 CPU minutes) goes in a copy of the
-tutorial; ``DUSTYFOAM_TEST_WEDGE_CASE`` names a finished run to check instead.
+The run (``slow``, ``finegas``: the coarse gas, about 20 CPU minutes, so only
+with DUSTYFOAM_TEST_FINE_GAS=1) goes in a copy of the tutorial;
+``DUSTYFOAM_TEST_WEDGE_CASE`` names a finished run to check instead.
 """
 
 from __future__ import annotations
@@ -99,6 +100,19 @@ def test_flank_pressure_approaches_the_sharp_wedge(wedge_run: Path) -> None:
     assert all(b <= a + 2e-3 for a, b in zip(along, along[1:]))  # falls, to within the noise
     assert all(abs(v - 1.0) <= 0.02 for x, v in profile.items() if lo <= x <= hi)
     assert all(abs(v - 1.0) <= 0.05 for x, v in profile.items() if 10.0 <= x <= hi)
+    # it enters the 2 % band for good well before the window, and still falls across it
+    assert summary["band_entry_R"] is not None and summary["band_entry_R"] <= lo
+    assert profile[float(round(hi)) - 1.0] < profile[lo]
+    assert (wedge_run / summary["picture"]).is_file()
+
+
+@pytest.mark.slow
+@pytest.mark.finegas  # the gas run costs ~20 CPU minutes: beyond the suite's budget
+def test_standoff_is_the_cylinders(wedge_run: Path) -> None:
+    """The flanks start at 75 deg on the nose, behind its sonic point (about 48 deg): the subsonic nose region,
+    hence the standoff, is the cylinder's (coarse: 6.742 mm, +10.0 % from Billig)."""
+    gas = json.loads((wedge_run / "postProcessing" / "wedgeSummary.json").read_text())["gas"]
+    assert gas["standoff_m"] == pytest.approx(6.742e-3, rel=0.01)
 
 
 def test_allclean_leaves_the_inputs(case_copy: Callable[[str], Path]) -> None:

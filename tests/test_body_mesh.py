@@ -84,6 +84,47 @@ def test_circle_cells_as_the_cylinder_level() -> None:
         assert 2 * (len(layout.wall) - 1) * (layout.n_bl + lev.n_shock + lev.n_free) == cylinder
 
 
+def test_circle_gets_the_cylinders_wall_block() -> None:
+    """No ray beyond the first quarter of the nose: every ray has the cylinder's block (thickness, growth)."""
+    fs = read_free_stream(PARAMS)
+    body = place_body(check_contour(circle()))
+    for name in ("xcoarse", "coarse"):
+        lev = LEVELS[name]
+        layout = body_layout(fs, lev, Domain(), body, BodyOptions())
+        cylinder = ray_layout(fs, lev, Domain())
+        length = np.hypot(*(layout.outer - layout.wall).T)
+        block = cylinder.t_bl[0] * float(np.hypot(*(cylinder.outer[0] - cylinder.wall[0])))
+        np.testing.assert_allclose(layout.t_bl * length, block, rtol=1e-12)
+        np.testing.assert_array_equal(layout.growth_bl, lev.growth)
+        assert layout.n_bl == cylinder.n_bl
+
+
+def test_wedge_wall_block_follows_the_flank() -> None:
+    """On the 15 deg wedge the wall block is the nose's (the cylinder's) on the nose and thickens with the shock
+    layer beyond, its 11 cells scaled with it (growth 1.25); at the end of the 30 R_n flank it is 5.5 mm thick,
+    first cell 0.13 mm (the laminar boundary layer there is about 3 mm: 5 s/sqrt(Re_s) = 2.4 mm at the near-wall
+    entropy-layer state, 215 K and 345 m/s, more with the 300 K wall)."""
+    fs = read_free_stream(PARAMS)
+    body = place_body(check_contour(read_contour(WEDGE)), half=True)
+    lev = LEVELS["coarse"]
+    layout = body_layout(fs, lev, Domain(), body, BodyOptions(max_spacing=16))
+    cylinder = ray_layout(fs, lev, Domain())
+    length = np.hypot(*(layout.outer - layout.wall).T)
+    thickness = layout.t_bl * length
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(layout.wall, axis=0).T))])
+    nose = arc <= 0.5 * math.pi * R * (1 + 1e-9)
+    block = cylinder.t_bl[0] * float(np.hypot(*(cylinder.outer[0] - cylinder.wall[0])))
+    np.testing.assert_allclose(thickness[nose], block, rtol=1e-12)
+    assert np.all(np.diff(thickness[~nose]) >= -1e-12)
+    assert thickness[-1] == pytest.approx(5.47e-3, rel=0.02)
+    assert layout.n_bl == cylinder.n_bl == 11
+    np.testing.assert_array_equal(layout.growth_bl, lev.growth)
+    g = lev.growth
+    first = thickness * (g - 1) / (g**layout.n_bl - 1)
+    assert first[0] == pytest.approx(lev.first_cell * fs.D / math.sqrt(fs.reynolds), rel=1e-9)
+    assert first[-1] == pytest.approx(1.29e-4, rel=0.03)
+
+
 def _mesh_case(case: Path, body: Path, *options: str) -> dict:
     """body-mesh, gmshToFoam, the patch types, checkMesh: the boundary's patches."""
     proc = subprocess.run(["python", "-m", "dustyfoam", "body-mesh", str(body), "--case", str(case), *options],

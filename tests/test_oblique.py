@@ -8,6 +8,7 @@ import pytest
 
 from dustyfoam.oblique import (
     ObliqueShock,
+    band_entry,
     ObliqueShockError,
     deflection,
     detachment_angle,
@@ -69,3 +70,12 @@ def test_vanishing_deflection_is_the_mach_wave() -> None:
 def test_no_attached_shock_is_refused(mach: float, theta_deg: float) -> None:
     with pytest.raises(ObliqueShockError):
         shock_angle(mach, math.radians(theta_deg))
+
+
+def test_band_entry_is_where_the_profile_stays_in_the_band() -> None:
+    """A profile that dips into the band and leaves it again enters it for good only later."""
+    profile = {1.0: 1.05, 2.0: 1.015, 3.0: 1.03, 4.0: 1.019, 5.0: 1.01, 6.0: 0.99}
+    assert band_entry(profile, 0.02) == 4.0
+    assert band_entry(profile, 0.06) == 1.0
+    assert band_entry({1.0: 1.01, 2.0: 1.03}, 0.02) is None
+    assert band_entry({}, 0.02) is None

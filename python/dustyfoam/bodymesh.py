@@ -59,7 +59,7 @@ import json
 import math
 import re
 import sys
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import gmsh
@@ -73,9 +73,7 @@ from dustyfoam.mesh import (
     MeshError,
     MeshLevel,
     RayLayout,
-    _axis_lines,
     _growth_for,
-    _half,
     level,
     read_span,
 )
@@ -511,8 +509,26 @@ def wall_normals(body: Body, index: np.ndarray) -> np.ndarray:
     return normal
 
 
-def body_layout(fs: FreeStream, lev: MeshLevel, dom: Domain, body: Body, opts: BodyOptions) -> RayLayout:
-    """The rays (wall nodes, inlet nodes) and where each block ends, as ``dustyfoam.mesh.RayLayout``."""
+@dataclass(frozen=True)
+class BodyLayout(RayLayout):
+    """``dustyfoam.mesh.RayLayout`` with a growth ratio of the boundary-layer block per ray."""
+
+    growth_bl: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    """wall-normal growth ratio of each ray's boundary-layer block (its n_bl cells fill t_bl of the ray)"""
+
+
+def body_layout(fs: FreeStream, lev: MeshLevel, dom: Domain, body: Body, opts: BodyOptions) -> BodyLayout:
+    """The rays (wall nodes, inlet nodes) and where each block ends, as ``dustyfoam.mesh.RayLayout``.
+
+    The boundary-layer block is the cylinder's on the nose (first cell, growth,
+    n_bl cells, thickness T_0, the same on every ray of the first quarter of
+    the nose circle). Beyond it the block thickens with the shock layer,
+    T = T_0 edge/edge_q (edge_q: the shock-layer edge at the end of that
+    quarter), its n_bl cells scaled with it (same growth, first cell
+    h_1 T/T_0): a flank's boundary layer grows along it (like the square root
+    of the distance) and outgrows the nose's block. A circle has no ray
+    beyond the quarter and gets the cylinder's block.
+    """
     shock = predicted_shock(fs, body)
     index = wall_nodes(body, lev, opts)
     wall = _along(body.upper, index)
@@ -530,12 +546,27 @@ def body_layout(fs: FreeStream, lev: MeshLevel, dom: Domain, body: Body, opts: B
     if h1 >= spacing:
         raise MeshError(f"first cell {h1:.3g} m is not smaller than the shock-layer spacing {spacing:.3g} m")
     n_bl = max(2, math.ceil(math.log(spacing / h1) / math.log(lev.growth)))
-    thickness = h1 * (lev.growth**n_bl - 1) / (lev.growth - 1)
-    if thickness >= 0.5 * edge[0]:
+    thickness_nose = h1 * (lev.growth**n_bl - 1) / (lev.growth - 1)
+    if thickness_nose >= 0.5 * edge[0]:
         raise MeshError("boundary-layer block thicker than half the shock layer: refine n_shock or growth")
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(wall, axis=0).T))])
+    thickness = wall_block_thickness(arc, edge, thickness_nose, body.nose_radius)
+    growth_bl = np.full(len(wall), lev.growth)
+    if np.any(thickness >= 0.5 * edge):
+        raise MeshError("boundary-layer block thicker than half the shock layer on the flank")
     growth_free = _growth_for((1 - t_shock[0]) * length[0], spacing, lev.n_free)
     phi = np.arctan2(normal[:, 1], -normal[:, 0])
-    return RayLayout(phi, wall, outer, thickness / length, t_shock, n_bl, growth_free)
+    return BodyLayout(phi, wall, outer, thickness / length, t_shock, n_bl, growth_free, growth_bl)
+
+
+def wall_block_thickness(arc: np.ndarray, edge: np.ndarray, thickness_nose: float, radius: float) -> np.ndarray:
+    """Boundary-layer block thickness per ray: T_0 on the nose's first quarter, T_0 edge/edge_q beyond."""
+    quarter = 0.5 * math.pi * radius
+    beyond = arc > quarter * (1.0 + 1e-9)
+    if not beyond.any():
+        return np.full(len(arc), thickness_nose)
+    edge_q = float(np.interp(quarter, arc, edge))
+    return np.where(beyond, thickness_nose * np.maximum(1.0, edge / edge_q), thickness_nose)
 
 
 def _shock_distance(shock: ShockShape, wall: np.ndarray, normal: np.ndarray, radius: float) -> float:
@@ -609,9 +640,10 @@ def build(fs: FreeStream, lev: MeshLevel, dom: Domain, body: Body, opts: BodyOpt
         gmsh.model.add("body")
         patches: dict[str, list[int]] = {"inlet": [], "outlet": [], "cylinder": [], "frontAndBack": []}
         volumes: list[int] = []
-        axis = _axis_lines(layout, lev, z0)
+        axis = [_ray_points(layout, 0, 1.0, z0)]
+        axis.append(_ray_lines(axis[0], layout, lev, 0))
         for sign in (1.0,) if body.half else (1.0, -1.0):
-            _half(layout, lev, dom, sign, z0, axis, patches, volumes)
+            _body_half(layout, lev, dom, sign, z0, axis, patches, volumes)
         gmsh.model.geo.synchronize()
         patches[opts.wall] = patches.pop("cylinder")
         if body.half:
@@ -631,6 +663,61 @@ def build(fs: FreeStream, lev: MeshLevel, dom: Domain, body: Body, opts: BodyOpt
     if n_cells != expected:
         raise MeshError(f"gmsh made {n_cells} hexahedra, expected {expected}")
     return n_cells
+
+
+def _ray_points(layout: BodyLayout, i: int, sign: float, z0: float) -> list[int]:
+    """The four block corners on ray ``i``: wall, boundary-layer edge, shock-layer edge, inlet."""
+    ts = (0.0, layout.t_bl[i], layout.t_shock[i], 1.0)
+    return [gmsh.model.geo.addPoint(float(x), sign * float(y), z0)
+            for x, y in (layout.wall[i] + t * (layout.outer[i] - layout.wall[i]) for t in ts)]
+
+
+def _ray_lines(points: list[int], layout: BodyLayout, lev: MeshLevel, i: int) -> list[int]:
+    """The ray's three block lines, wall outwards, with their cells: graded, uniform, graded."""
+    geo = gmsh.model.geo
+    lines = [geo.addLine(points[k], points[k + 1]) for k in range(3)]
+    geo.mesh.setTransfiniteCurve(lines[0], layout.n_bl + 1, "Progression", float(layout.growth_bl[i]))
+    geo.mesh.setTransfiniteCurve(lines[1], lev.n_shock + 1)
+    geo.mesh.setTransfiniteCurve(lines[2], lev.n_free + 1, "Progression", layout.growth_free)
+    return lines
+
+
+def _body_half(layout: BodyLayout, lev: MeshLevel, dom: Domain, sign: float, z0: float, axis: list[list[int]],
+               patches: dict[str, list[int]], volumes: list[int]) -> None:
+    """One half (sign +1 upper, -1 lower): a structured column of three cells' blocks between neighbouring rays.
+
+    Every ray has its own lines (so its own boundary-layer growth); every node
+    lies on its ray, the wall normal (orthogonal cells at the wall).
+    """
+    geo = gmsh.model.geo
+    points, lines = [axis[0]], [axis[1]]
+    for i in range(1, len(layout.wall)):
+        points.append(_ray_points(layout, i, sign, z0))
+        lines.append(_ray_lines(points[-1], layout, lev, i))
+    last = len(layout.wall) - 1
+    for i in range(last):
+        along = [geo.addLine(points[i][k], points[i + 1][k]) for k in range(4)]
+        for c in along:
+            geo.mesh.setTransfiniteCurve(c, 2)
+        for k in range(3):
+            loop = [along[k], lines[i + 1][k], -along[k + 1], -lines[i][k]]
+            if sign < 0:
+                loop = [-c for c in reversed(loop)]
+            surface = geo.addPlaneSurface([geo.addCurveLoop(loop)])
+            geo.mesh.setTransfiniteSurface(surface, "Left", [points[i][k], points[i + 1][k], points[i + 1][k + 1],
+                                                             points[i][k + 1]])
+            geo.mesh.setRecombine(2, surface)
+            out = geo.extrude([(2, surface)], 0, 0, dom.span, numElements=[1], recombine=True)
+            top, vol, lateral = out[0][1], out[1][1], [o[1] for o in out[2:]]
+            volumes.append(vol)
+            patches["frontAndBack"] += [surface, top]
+            by_curve = dict(zip((abs(c) for c in loop), lateral))
+            if i == last - 1:
+                patches["outlet"].append(by_curve[lines[i + 1][k]])
+            if k == 0:
+                patches["cylinder"].append(by_curve[along[0]])
+            if k == 2:
+                patches["inlet"].append(by_curve[along[3]])
 
 
 def _axis_surfaces(patches: dict[str, list[int]], span: float) -> list[int]:

@@ -25,7 +25,9 @@ from 20 nose radii behind the stagnation point to 1 nose radius before the
 outlet against the sharp wedge's oblique-shock pressure for the flank angle
 (the wall's inclination at the widest section, from ``mesh.json``). The
 summary has the wall pressure over the sharp wedge's at every nose radius
-along the body (``flank_profile``): how the blunt nose's excess decays.
+along the body (``flank_profile``): how the blunt nose's excess decays, the
+station from which on it stays within the tolerance (``band_entry_R``), and
+the picture ``postProcessing/pictures/flank_pressure.png``.
 """
 
 from __future__ import annotations
@@ -140,7 +142,8 @@ coarse standoff is itself +10 % from it), the pitot pressure, the sharp wedge.""
 FLANK_START = 20.0
 """The flank window starts this many nose radii downstream of the stagnation point
 (far along the flank: the blunt nose's excess over the sharp wedge decays about
-like 1/x, from 8 % at 5 R_n to 3 % at 10 R_n on the 15 deg wedge) ..."""
+like 1/x, on the 15 deg wedge at coarse from 7.6 % at 5 R_n to 3.0 % at 10 R_n,
+1.7 % at 20 and 1.2 % at 29 R_n; within 2 % from 15 R_n on) ..."""
 FLANK_END_MARGIN = 1.0
 """... and ends this many nose radii before the outlet."""
 
@@ -213,6 +216,7 @@ def wedge_summary(case: Path) -> dict:
         "flank": p_flank / ref["p_wedge_Pa"] - 1.0,
     }
     stations = [x for x in range(1, int(end)) if x <= end - FLANK_END_MARGIN]
+    ratios = {float(x): _interp(profile, x) / ref["p_wedge_Pa"] for x in stations}
     return {
         "gas": gas,
         "nose_radius_m": float(record["domain"]["nose_radius"]),
@@ -221,11 +225,63 @@ def wedge_summary(case: Path) -> dict:
         "flank_faces": len(window),
         "p_flank_Pa": p_flank,
         "p_flank_spread": (max(window) - min(window)) / ref["p_wedge_Pa"],
-        "flank_profile": {f"{x:g}": _interp(profile, x) / ref["p_wedge_Pa"] for x in stations},
+        "flank_profile": {f"{x:g}": v for x, v in ratios.items()},
+        "band_entry_R": band_entry(ratios, TOLERANCES["flank"]),
         "errors": errors,
         "tolerances": TOLERANCES,
         "passed": all(abs(errors[k]) <= TOLERANCES[k] for k in TOLERANCES),
     }
+
+
+def band_entry(ratios: dict[float, float], tolerance: float) -> float | None:
+    """The first station (x - x_stag over R_n) from which on every station is within ``tolerance`` of 1.
+
+    None if the last station is outside: the profile has not reached the band on the body.
+    """
+    entry: float | None = None
+    for x in sorted(ratios):
+        if abs(ratios[x] - 1.0) <= tolerance:
+            entry = x if entry is None else entry
+        else:
+            entry = None
+    return entry
+
+
+def flank_plot(case: Path, summary: dict, out: Path) -> Path:
+    """p/p_wedge against (x - x_stag)/R_n along the wall, the tolerance band and the flank window."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    profile = wall_profile(case, summary["gas"]["time"])
+    p_wedge = summary["wedge"]["p_wedge_Pa"]
+    tol = summary["tolerances"]["flank"]
+    lo, hi = summary["flank_window_R"]
+    x = [v for v in profile.x_s if v >= 0.3]
+    ratio = [p / p_wedge for v, p in zip(profile.x_s, profile.p) if v >= 0.3]
+    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    ax.axhspan(1.0 - tol, 1.0 + tol, color="0.88", label=f"sharp wedge \u00b1{100 * tol:g} %")
+    ax.axhline(1.0, color="0.4", lw=0.8)
+    ax.axvspan(lo, hi, color="tab:green", alpha=0.12, label=f"window {lo:g}\u2013{hi:g} $R_n$")
+    ax.plot(x, ratio, "-", color="tab:blue", lw=1.4, label="wall pressure (wall cells)")
+    entry = summary.get("band_entry_R")
+    if entry is not None:
+        ax.axvline(entry, color="tab:orange", lw=0.8, ls="--", label=f"within {100 * tol:g} % from {entry:g} $R_n$")
+    e = summary["errors"]["flank"]
+    ax.set_title(f"Blunted wedge {summary['wedge']['theta_deg']:.0f}\u00b0, M = {summary['gas'].get('mach', 0):.2f}:"
+                 f" flank pressure {100 * e:+.2f} % in the window", fontsize=10)
+    ax.set_xlabel("$(x - x_{stag})/R_n$")
+    ax.set_ylabel("$p_w/p_{wedge}$ (exact oblique shock)")
+    ax.set_xlim(0.0, max(x) + 0.5)
+    ax.set_ylim(0.94, 1.18)  # the nose (up to the stagnation pressure, 4.5 p_wedge) lies above
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
+    return out
 
 
 def _interp(profile: FlankProfile, x: float) -> float:
@@ -257,11 +313,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--case", "-case", type=Path, default=Path("."), help="the gas case after its summary")
     args = parser.parse_args(argv)
     summary = wedge_summary(args.case)
+    picture = flank_plot(args.case, summary, args.case / "postProcessing" / "pictures" / "flank_pressure.png")
+    summary["picture"] = str(picture.relative_to(args.case))
     (args.case / "postProcessing" / "wedgeSummary.json").write_text(json.dumps(summary, indent=2) + "\n")
     ref = summary["wedge"]
     print(f"sharp wedge {ref['theta_deg']:.3f} deg: shock {ref['beta_deg']:.3f} deg, p = {ref['p_wedge_Pa']:.1f} Pa")
     print("flank p/p_wedge at x - x_stag = n R_n: "
           + ", ".join(f"{k}: {v:.4f}" for k, v in summary["flank_profile"].items()))
+    entry = summary["band_entry_R"]
+    band = f"{100 * summary['tolerances']['flank']:g} %"
+    print(f"the flank pressure stays within {band} of the sharp wedge's from {entry:g} R_n on" if entry is not None
+          else f"the flank pressure does not stay within {band} of the sharp wedge's before the outlet")
+    print(f"picture: {summary['picture']}")
     print(verdict_text(summary))
     return 0 if summary["passed"] else 1
 
