@@ -74,6 +74,7 @@ Usage
 #include "thermodynamicConstants.H"
 #include "dustyCloud.H"
 #include "dustyFoamVersion.H"
+#include "checkedRead.H"
 #include "clockTime.H"
 #include "OFstream.H"
 #include "IFstream.H"
@@ -130,13 +131,16 @@ int main(int argc, char *argv[])
     }
     #include "createMesh.H"
 
-    if (!(runTime.deltaTValue() > 0) || !(runTime.endTime().value() >= 0))
-    {
-        FatalIOErrorInFunction(runTime.controlDict())
-            << "deltaT " << runTime.deltaTValue() << " must be > 0 and"
-            << " endTime " << runTime.endTime().value() << " >= 0"
-            << exit(FatalIOError);
-    }
+    checkInRange
+    (
+        runTime.controlDict(), "deltaT", runTime.deltaTValue(),
+        allowedScalars::positive()
+    );
+    checkInRange
+    (
+        runTime.controlDict(), "endTime", runTime.endTime().value(),
+        allowedScalars::nonNegative()
+    );
 
     const word cloudName(args.getOrDefault<word>("cloud", "cloud"));
 

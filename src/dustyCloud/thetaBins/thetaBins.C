@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "thetaBins.H"
+#include "checkedRead.H"
 #include "wallPolyPatch.H"
 #include "unitConversion.H"
 #include "PstreamReduceOps.H"
@@ -27,15 +28,12 @@ Foam::thetaBins::thetaBins(const polyMesh& mesh, const dictionary& dict)
     centre_(dict.get<vector>("centre")),
     stagnationDirection_(dict.get<vector>("stagnationDirection")),
     axis_(dict.getOrDefault<vector>("axis", vector(0, 0, 1))),
-    binWidth_(dict.getOrDefault<scalar>("binWidth", 5)),
+    binWidth_
+    (
+        readCheckedOrDefault(dict, "binWidth", 5, allowedScalars(0, 180, true))
+    ),
     nBins_(0)
 {
-    if (binWidth_ <= 0 || binWidth_ > 180)
-    {
-        FatalIOErrorInFunction(dict)
-            << "binWidth " << binWidth_ << " out of range (0, 180] deg"
-            << exit(FatalIOError);
-    }
     if (mag(stagnationDirection_) < SMALL || mag(axis_) < SMALL)
     {
         FatalIOErrorInFunction(dict)

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "wallStatistics.H"
+#include "checkedRead.H"
 #include "wallPolyPatch.H"
 #include "OFstream.H"
 #include "OSspecific.H"
@@ -41,21 +42,15 @@ Foam::wallStatistics::wallStatistics
     mesh_(mesh),
     name_(name),
     bins_(mesh, dict),
-    referenceSpeed_(dict.get<scalar>("referenceSpeed")),
-    nSpeedBins_(dict.getOrDefault<label>("speedBins", 60))
+    referenceSpeed_
+    (
+        readChecked(dict, "referenceSpeed", allowedScalars::positive())
+    ),
+    nSpeedBins_
+    (
+        readCheckedOrDefault(dict, "speedBins", 60, allowedLabels::above(1, true))
+    )
 {
-    if (referenceSpeed_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "referenceSpeed " << referenceSpeed_ << " must be > 0"
-            << exit(FatalIOError);
-    }
-    if (nSpeedBins_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "speedBins " << nSpeedBins_ << " must be >= 1"
-            << exit(FatalIOError);
-    }
 
     const label nPatches = bins_.patches().size();
     sums_.setSize(nPatches, scalarList(bins_.nBins()*NSUMS, Zero));

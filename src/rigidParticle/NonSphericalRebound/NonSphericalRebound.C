@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "NonSphericalRebound.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -491,51 +492,6 @@ struct contactEquations
 };
 
 
-//- Read a scalar entry and check its range; FatalIOError names the entry
-//  and the allowed range
-scalar readChecked
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const scalar lower,
-    const scalar upper,
-    const bool lowerInclusive,
-    const char* rangeText
-)
-{
-    const scalar value = dict.getOrDefault<scalar>(key, deflt);
-    const bool lowerOk = lowerInclusive ? (value >= lower) : (value > lower);
-    if (!(lowerOk && value <= upper))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' = " << value
-            << " is out of range; allowed: " << rangeText
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-label readCheckedLabel
-(
-    const dictionary& dict,
-    const word& key,
-    const label deflt,
-    const label lower,
-    const char* rangeText
-)
-{
-    const label value = dict.getOrDefault<label>(key, deflt);
-    if (value < lower)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' = " << value
-            << " is out of range; allowed: " << rangeText
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
 } // End anonymous namespace
 
 
@@ -556,48 +512,62 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
             "normalRestitution", dict, normalRestitutionType::lashkov
         )
     ),
-    A_(readChecked(dict, "A", 0.1, 0, GREAT, false, "A > 0")),
-    n_(readChecked(dict, "n", 0.61, -10, 10, true, "-10 <= n <= 10")),
-    an_(readChecked(dict, "an", 1, 0, 1, true, "0 <= an <= 1")),
+    A_(readCheckedOrDefault(dict, "A", 0.1, allowedScalars::positive())),
+    n_(readCheckedOrDefault(dict, "n", 0.61, allowedScalars::closed(-10, 10))),
+    an_(readCheckedOrDefault(dict, "an", 1, allowedScalars::unit())),
     friction_
     (
         frictionNames.getOrDefault("friction", dict, frictionType::exponential)
     ),
-    Cf_(readChecked(dict, "Cf", 1, 0, GREAT, true, "Cf >= 0")),
+    Cf_(readCheckedOrDefault(dict, "Cf", 1, allowedScalars::nonNegative())),
     tolerance_
     (
-        readChecked(dict, "tolerance", 1e-12, 0, 1e-3, false,
-            "0 < tolerance <= 1e-3")
+        readCheckedOrDefault
+        (
+            dict, "tolerance", 1e-12, allowedScalars(0, 1e-3, true)
+        )
     ),
     maxIterations_
     (
-        readCheckedLabel(dict, "maxIterations", 50, 1, "maxIterations >= 1")
+        readCheckedOrDefault
+        (
+            dict, "maxIterations", 50, allowedLabels::above(1, true)
+        )
     ),
     maxContacts_
     (
-        readCheckedLabel(dict, "maxContacts", 1000, 1, "maxContacts >= 1")
+        readCheckedOrDefault
+        (
+            dict, "maxContacts", 1000, allowedLabels::above(1, true)
+        )
     ),
     maxFlightSteps_
     (
-        readCheckedLabel
+        readCheckedOrDefault
         (
-            dict, "maxFlightSteps", 100000, 10, "maxFlightSteps >= 10"
+            dict, "maxFlightSteps", 100000, allowedLabels::above(10, true)
         )
     ),
     maxStepAngle_
     (
-        readChecked(dict, "maxStepAngle", 0.25, 0, 1, false,
-            "0 < maxStepAngle <= 1 [rad]")
+        readCheckedOrDefault
+        (
+            dict, "maxStepAngle", 0.25, allowedScalars(0, 1, true)
+        )
     ),
     minStepFraction_
     (
-        readChecked(dict, "minStepFraction", 0.1, 0, 0.5, false,
-            "0 < minStepFraction <= 0.5")
+        readCheckedOrDefault
+        (
+            dict, "minStepFraction", 0.1, allowedScalars(0, 0.5, true)
+        )
     ),
     contactTolerance_
     (
-        readChecked(dict, "contactTolerance", 1e-7, 0, 1e-3, false,
-            "0 < contactTolerance <= 1e-3")
+        readCheckedOrDefault
+        (
+            dict, "contactTolerance", 1e-7, allowedScalars(0, 1e-3, true)
+        )
     )
 {}
 

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "particleShapePopulation.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -27,31 +28,6 @@ Foam::particleShapePopulation::ratioDistributionNames
 
 namespace
 {
-
-//- Read a scalar entry and check lower < value (<=) upper; FatalIOError
-//  names the entry and the allowed range
-Foam::scalar readInRange
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::scalar deflt,
-    const Foam::scalar lower,
-    const Foam::scalar upper,
-    const bool lowerInclusive,
-    const Foam::string& rangeText
-)
-{
-    const Foam::scalar value = dict.getOrDefault<Foam::scalar>(key, deflt);
-    const bool lowerOk = lowerInclusive ? (value >= lower) : (value > lower);
-    if (!(lowerOk && value <= upper))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' = " << value << " is out of range;"
-            << " allowed: " << rangeText.c_str()
-            << Foam::exit(Foam::FatalIOError);
-    }
-    return value;
-}
 
 } // End anonymous namespace
 
@@ -125,13 +101,12 @@ void Foam::particleShapePopulation::normaliseFractions
 
 Foam::particleShapePopulation::particleShapePopulation(const dictionary& dict)
 :
-    a_(readInRange(dict, "a", 5e-6, 0, GREAT, false, "a > 0 [m]")),
+    a_(readCheckedOrDefault(dict, "a", 5e-6, allowedScalars::positive())),
     cut_
     (
-        readInRange
+        readCheckedOrDefault
         (
-            dict, "cut", particleShape::defaultCut, 0, 1, false,
-            "0 < cut <= 1"
+            dict, "cut", particleShape::defaultCut, allowedScalars(0, 1, true)
         )
     ),
     fractions_(Zero),
@@ -142,36 +117,37 @@ Foam::particleShapePopulation::particleShapePopulation(const dictionary& dict)
             "ratioDistribution", dict, ratioDistributionType::truncatedNormal
         )
     ),
-    bByA_(readInRange(dict, "bByA", 0.8, 0, 1, false, "0 < bByA <= 1")),
-    cByB_(readInRange(dict, "cByB", 1, 0, 1, false, "0 < cByB <= 1")),
+    bByA_(readCheckedOrDefault(dict, "bByA", 0.8, allowedScalars(0, 1, true))),
+    cByB_(readCheckedOrDefault(dict, "cByB", 1, allowedScalars(0, 1, true))),
     ratioMean_(dict.getOrDefault<scalar>("ratioMean", 0.8)),
     ratioStandardDeviation_
     (
-        readInRange
+        readCheckedOrDefault
         (
-            dict, "ratioStandardDeviation", 0.04, 0, GREAT, false,
-            "ratioStandardDeviation > 0"
+            dict, "ratioStandardDeviation", 0.04, allowedScalars::positive()
         )
     ),
     ratioMin_
     (
-        readInRange(dict, "ratioMin", 0.5, 0, 1, false, "0 < ratioMin <= 1")
+        readCheckedOrDefault
+        (
+            dict, "ratioMin", 0.5, allowedScalars(0, 1, true)
+        )
     ),
     ratioMax_
     (
-        readInRange
+        readCheckedOrDefault
         (
-            dict, "ratioMax", 1, ratioMin_, 1, false, "ratioMin < ratioMax <= 1"
+            dict, "ratioMax", 1, allowedScalars(ratioMin_, 1, true)
         )
     )
 {
-    if (!(ratioMean_ >= ratioMin_ && ratioMean_ <= ratioMax_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'ratioMean' = " << ratioMean_ << " is out of range;"
-            << " allowed: ratioMin <= ratioMean <= ratioMax ("
-            << ratioMin_ << ", " << ratioMax_ << ")" << exit(FatalIOError);
-    }
+    // ratioMin <= ratioMean <= ratioMax
+    checkInRange
+    (
+        dict, "ratioMean", ratioMean_,
+        allowedScalars::closed(ratioMin_, ratioMax_)
+    );
 
     if
     (
@@ -203,10 +179,9 @@ Foam::particleShapePopulation::particleShapePopulation(const dictionary& dict)
         const particleShape::shapeType type =
             particleShape::shapeTypeNames[e.keyword()];
         fractions_[static_cast<label>(type)] =
-            readInRange
+            readCheckedOrDefault
             (
-                fracDict, e.keyword(), 0, 0, GREAT, true,
-                "fraction >= 0"
+                fracDict, e.keyword(), 0, allowedScalars::nonNegative()
             );
     }
     normaliseFractions(&fracDict);

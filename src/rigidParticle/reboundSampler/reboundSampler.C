@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "reboundSampler.H"
+#include "checkedRead.H"
 #include "randomOrientation.H"
 #include "streamSeed.H"
 #include "mathematicalConstants.H"
@@ -75,14 +76,23 @@ void Foam::reboundSampler::histograms::operator+=(const histograms& h)
 
 Foam::reboundSampler::reboundSampler(const dictionary& dict)
 :
-    speed_(dict.get<scalar>("speed")),
+    speed_(readChecked(dict, "speed", allowedScalars::positive())),
     omega_(dict.getOrDefault<vector>("omega", Zero)),
     alpha1_(dict.get<scalarList>("alpha1")),
-    nTrials_(dict.get<label>("nTrials")),
+    nTrials_(readChecked(dict, "nTrials", allowedLabels::above(1, true))),
     seed_(dict.getOrDefault<label>("seed", 1)),
-    rho_(dict.getOrDefault<scalar>("density", 2650)),
-    blockSize_(dict.getOrDefault<label>("blockSize", 16384)),
-    binWidth_(dict.getOrDefault<scalar>("binWidth", 0.01)),
+    rho_(readCheckedOrDefault(dict, "density", 2650, allowedScalars::positive())),
+    blockSize_
+    (
+        readCheckedOrDefault
+        (
+            dict, "blockSize", 16384, allowedLabels::above(1, true)
+        )
+    ),
+    binWidth_
+    (
+        readCheckedOrDefault(dict, "binWidth", 0.01, allowedScalars::positive())
+    ),
     population_(dict.subDict("population")),
     model_(dict.subOrEmptyDict("rebound")),
     shapes_(population_.shapeTypes()),
@@ -100,22 +110,9 @@ Foam::reboundSampler::reboundSampler(const dictionary& dict)
 
 void Foam::reboundSampler::check(const dictionary& dict) const
 {
-    if (!(speed_ > 0) || nTrials_ < 1 || blockSize_ < 1 || !(binWidth_ > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entries out of range: speed " << speed_ << " (> 0), nTrials "
-            << nTrials_ << " (>= 1), blockSize " << blockSize_
-            << " (>= 1), binWidth " << binWidth_ << " (> 0)"
-            << exit(FatalIOError);
-    }
     for (const scalar a : alpha1_)
     {
-        if (!(a > 0 && a <= 90))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'alpha1' has " << a << "; allowed: 0 < alpha1 <= 90"
-                << " [deg]" << exit(FatalIOError);
-        }
+        checkInRange(dict, "alpha1", a, allowedScalars(0, 90, true));
     }
 }
 

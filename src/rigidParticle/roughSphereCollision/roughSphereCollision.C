@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "roughSphereCollision.H"
+#include "checkedRead.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -24,32 +25,16 @@ namespace Foam
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-void Foam::roughSphereCollision::check(const dictionary* dictPtr) const
+void Foam::roughSphereCollision::check() const
 {
     const bool apnBad = !(apn_ >= 0 && apn_ <= 1);
     const bool aptBad = !(apt_ >= -1 && apt_ <= 1);
-
-    if (!apnBad && !aptBad)
-    {
-        return;
-    }
-
-    const word key(apnBad ? "apn" : "apt");
-    const scalar value(apnBad ? apn_ : apt_);
-    const char* range(apnBad ? "[0, 1]" : "[-1, 1]");
-
-    if (dictPtr)
-    {
-        FatalIOErrorInFunction(*dictPtr)
-            << "Entry '" << key << "' = " << value
-            << " is out of range " << range << " in dictionary "
-            << dictPtr->name() << nl << exit(FatalIOError);
-    }
-    else
+    if (apnBad || aptBad)
     {
         FatalErrorInFunction
-            << "Coefficient " << key << " = " << value
-            << " is out of range " << range << nl << exit(FatalError);
+            << "Coefficient " << (apnBad ? "apn" : "apt") << " = "
+            << (apnBad ? apn_ : apt_) << " is out of range "
+            << (apnBad ? "[0, 1]" : "[-1, 1]") << nl << exit(FatalError);
     }
 }
 
@@ -65,17 +50,18 @@ Foam::roughSphereCollision::roughSphereCollision
     apn_(apn),
     apt_(apt)
 {
-    check(nullptr);
+    check();
 }
 
 
 Foam::roughSphereCollision::roughSphereCollision(const dictionary& dict)
 :
-    apn_(dict.getOrDefault<scalar>("apn", 0.5)),
-    apt_(dict.getOrDefault<scalar>("apt", 0.9))
-{
-    check(&dict);
-}
+    apn_(readCheckedOrDefault(dict, "apn", 0.5, allowedScalars::unit())),
+    apt_
+    (
+        readCheckedOrDefault(dict, "apt", 0.9, allowedScalars::closed(-1, 1))
+    )
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -158,8 +158,9 @@ class roughSphereCollision
 
     // Private Member Functions
 
-        //- Check the coefficients' ranges, FatalIOError naming the entry
-        void check(const dictionary* dictPtr) const;
+        //- Check the ranges of coefficients given as numbers (those read
+        //  from a dictionary are checked by the reader)
+        void check() const;
 
 
 public:

@@ -12,7 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "henderson.H"
-#include "particleForcesCoeffs.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -103,8 +103,14 @@ Foam::scalar Foam::dragModels::henderson::CdSupersonic
 Foam::dragModels::henderson::henderson(const dictionary& dict)
 :
     dragModel(dict),
-    gamma_(particleForces::readCoeff(dict, "gamma", 1.4, 1, true)),
-    TpByT_(particleForces::readCoeff(dict, "TpByT", 1, 0, true)),
+    gamma_
+    (
+        readCheckedOrDefault(dict, "gamma", 1.4, allowedScalars::above(1))
+    ),
+    TpByT_
+    (
+        readCheckedOrDefault(dict, "TpByT", 1, allowedScalars::positive())
+    ),
     sqrtHalfGamma_(sqrt(0.5*gamma_)),
     wallFactor_((3.65 - 1.53*TpByT_)/(1 + 0.353*TpByT_)),
     sqrtTpByT_(sqrt(TpByT_))

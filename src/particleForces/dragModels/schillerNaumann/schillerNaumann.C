@@ -12,7 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "schillerNaumann.H"
-#include "particleForcesCoeffs.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -32,8 +32,14 @@ namespace dragModels
 Foam::dragModels::schillerNaumann::schillerNaumann(const dictionary& dict)
 :
     dragModel(dict),
-    ReCrit_(particleForces::readCoeff(dict, "ReCrit", 1000, 0, true)),
-    CdInf_(particleForces::readCoeff(dict, "CdInf", 0.44, 0, false))
+    ReCrit_
+    (
+        readCheckedOrDefault(dict, "ReCrit", 1000, allowedScalars::positive())
+    ),
+    CdInf_
+    (
+        readCheckedOrDefault(dict, "CdInf", 0.44, allowedScalars::nonNegative())
+    )
 {}
 
 

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DustyCloud.H"
+#include "checkedRead.H"
 #include "DustyInjectionModel.H"
 #include "DustyWallInteractionModel.H"
 #include "DustyCollisionModel.H"
@@ -314,8 +315,20 @@ Foam::DustyCloud<ParcelType>::DustyCloud
         properties_, functions_.outputOnlyNames(), gas.mesh().time(),
         gas_.U(), gas_.p(), gas_.T(), gas_.rho()
     ),
-    maxCo_(properties_.getOrDefault<scalar>("maxCo", 0.3)),
-    maxSubSteps_(properties_.getOrDefault<label>("maxSubSteps", 10000)),
+    maxCo_
+    (
+        readCheckedOrDefault
+        (
+            properties_, "maxCo", 0.3, allowedScalars(0, 10, true)
+        )
+    ),
+    maxSubSteps_
+    (
+        readCheckedOrDefault
+        (
+            properties_, "maxSubSteps", 10000, allowedLabels::above(1, true)
+        )
+    ),
     cellLength_(),
     drag_(nullptr),
     lift_(liftModel::New(properties_.subDict("lift"))),
@@ -336,18 +349,6 @@ Foam::DustyCloud<ParcelType>::DustyCloud
 {
     checkObsoleteEntries();
 
-    if (maxCo_ <= 0 || maxCo_ > 10)
-    {
-        FatalIOErrorInFunction(properties_)
-            << "maxCo " << maxCo_ << " out of range (0, 10]"
-            << exit(FatalIOError);
-    }
-    if (maxSubSteps_ < 1)
-    {
-        FatalIOErrorInFunction(properties_)
-            << "maxSubSteps " << maxSubSteps_ << " must be >= 1"
-            << exit(FatalIOError);
-    }
 
     // The drag's gamma is the gas's unless given
     {

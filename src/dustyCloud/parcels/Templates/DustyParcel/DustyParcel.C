@@ -21,6 +21,103 @@ License
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class ParcelType>
+Foam::scalar Foam::DustyParcel<ParcelType>::courantLimitedStep
+(
+    const polyMesh& mesh,
+    const scalar maxLength,
+    const scalar dtRemaining
+) const
+{
+    vector Utrack(U_);
+    meshTools::constrainDirection(mesh, mesh.solutionD(), Utrack);
+    const scalar magU = mag(Utrack);
+    return magU*dtRemaining > maxLength ? maxLength/magU : dtRemaining;
+}
+
+
+template<class ParcelType>
+Foam::scalar Foam::DustyParcel<ParcelType>::timeAlongTrack
+(
+    const vector& s,
+    const scalar remaining,
+    const scalar h,
+    const vector& dU,
+    const scalar k
+) const
+{
+    scalar t = (1 - remaining)*h;
+    const scalar magS = mag(s);
+    if (magS > VSMALL)
+    {
+        const vector sHat = s/magS;
+        const scalar target = (1 - remaining)*magS;
+        for (int iter = 0; iter < 2; ++iter)
+        {
+            const scalar g = sHat & (U_*t + dU*(t*t)*phi2(t*k));
+            const scalar dg = sHat & (U_ + dU*t*phi1(t*k));
+            if (mag(dg) < VSMALL) break;
+            t = min(max(t - (g - target)/dg, 0), h);
+        }
+    }
+    return t;
+}
+
+
+template<class ParcelType>
+void Foam::DustyParcel<ParcelType>::bodyInertia
+(
+    const particleShape& shape,
+    vector& J,
+    vector& rateFactors
+) const
+{
+    J = shape.inertiaPerMass();
+    const scalar IeqPerMass =
+        particleShape(particleShape::shapeType::sphere, rEq_, rEq_, rEq_)
+       .inertiaPerMass().x();
+    rateFactors = cmptDivide(vector::uniform(IeqPerMass), J);
+}
+
+
+template<class ParcelType>
+Foam::vector Foam::DustyParcel<ParcelType>::predictSpin
+(
+    const vector& J,
+    const vector& kAxes,
+    const vector& OmegaGas,
+    const scalar kOmega,
+    const scalar t
+) const
+{
+    return
+        shape_
+      ? rigidBodyRotation::predict(J, kAxes, OmegaGas, omega_, orientation_, t)
+      : omega_ + kOmega*(OmegaGas - omega_)*t*phi1(t*kOmega);
+}
+
+
+template<class ParcelType>
+void Foam::DustyParcel<ParcelType>::rotate
+(
+    const vector& J,
+    const vector& kAxes,
+    const vector& OmegaGas,
+    const scalar kOmega,
+    const scalar t
+)
+{
+    if (shape_)
+    {
+        rigidBodyRotation::step(J, kAxes, OmegaGas, omega_, orientation_, t);
+    }
+    else
+    {
+        omega_ += kOmega*(OmegaGas - omega_)*t*phi1(t*kOmega);
+    }
+}
+
+
+template<class ParcelType>
 template<class TrackCloudType>
 bool Foam::DustyParcel<ParcelType>::move
 (
@@ -46,11 +143,7 @@ bool Foam::DustyParcel<ParcelType>::move
     vector rateFactors(Zero);
     if (shape_)
     {
-        J = cloud.shape(p).inertiaPerMass();
-        const scalar IeqPerMass =
-            particleShape(particleShape::shapeType::sphere, rEq_, rEq_, rEq_)
-           .inertiaPerMass().x();
-        rateFactors = cmptDivide(vector::uniform(IeqPerMass), J);
+        bodyInertia(cloud.shape(p), J, rateFactors);
     }
 
     // Rates of the motion (see DustyParcel.H): those of the previous
@@ -84,16 +177,11 @@ bool Foam::DustyParcel<ParcelType>::move
         const label celli = p.cell();
         const scalar dtRemaining = (1 - p.stepFraction())*trackTime;
 
-        // Courant limit on the parcel's own cell crossing
-        vector Utrack(U_);
-        meshTools::constrainDirection(mesh, mesh.solutionD(), Utrack);
-        const scalar magU = mag(Utrack);
-        const scalar lCell = cloud.cellLength(celli);
-        scalar h = dtRemaining;
-        if (magU*h > maxCo*lCell)
-        {
-            h = maxCo*lCell/magU;
-        }
+        const scalar h =
+            courantLimitedStep
+            (
+                mesh, maxCo*cloud.cellLength(celli), dtRemaining
+            );
 
         const frozenGas& fg = cloud.gas();
         const frozenGas::state gas
@@ -117,12 +205,7 @@ bool Foam::DustyParcel<ParcelType>::move
         const vector Uh = U_ + dU0*(0.5*h)*phi1(0.5*h*k);
         const vector omegah
         (
-            shape_
-          ? rigidBodyRotation::predict
-            (
-                J, kOmega*rateFactors, gas.Omega, omega_, orientation_, 0.5*h
-            )
-          : omega_ + kOmega*(gas.Omega - omega_)*(0.5*h)*phi1(0.5*h*kOmega)
+            predictSpin(J, kOmega*rateFactors, gas.Omega, kOmega, 0.5*h)
         );
 
         cloud.rates(p, gas, Uh, omegah, k, aM, kOmega);
@@ -140,47 +223,15 @@ bool Foam::DustyParcel<ParcelType>::move
         const scalar sf0 = p.stepFraction();
         const scalar remaining = p.trackToFace(s, h/trackTime);
 
-        // Time actually used: invert the displacement along the track
+        // Time actually used
         scalar t = h;
         if (remaining > 0)
         {
-            const scalar magS = mag(s);
-            if (magS > VSMALL)
-            {
-                const vector sHat = s/magS;
-                const scalar target = (1 - remaining)*magS;
-                t = (1 - remaining)*h;
-                for (int iter = 0; iter < 2; ++iter)
-                {
-                    const scalar g =
-                        sHat & (U_*t + dU*(t*t)*phi2(t*k));
-                    const scalar dg =
-                        sHat & (U_ + dU*t*phi1(t*k));
-                    if (mag(dg) < VSMALL) break;
-                    t = min(max(t - (g - target)/dg, 0), h);
-                }
-            }
-            else
-            {
-                t = (1 - remaining)*h;
-            }
+            t = timeAlongTrack(s, remaining, h, dU, k);
             p.stepFraction() = sf0 + t/trackTime;
         }
 
-        // Spin and orientation over t: Euler's equations for a non-sphere,
-        // the scalar exponential step for a sphere (whose orientation is of
-        // no consequence: not turned)
-        if (shape_)
-        {
-            rigidBodyRotation::step
-            (
-                J, kOmega*rateFactors, gas.Omega, omega_, orientation_, t
-            );
-        }
-        else
-        {
-            omega_ += kOmega*(gas.Omega - omega_)*t*phi1(t*kOmega);
-        }
+        rotate(J, kOmega*rateFactors, gas.Omega, kOmega, t);
 
         U_ += dU*t*(t == h ? phi1h : phi1(t*k));
 

@@ -66,6 +66,7 @@ SourceFiles
 #include "IOstream.H"
 #include "quaternion.H"
 #include "autoPtr.H"
+#include "particleShape.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -142,6 +143,62 @@ protected:
 
         //- phi1(x) and phi2(x) together (one exponential)
         static inline void phi12(const scalar x, scalar& p1, scalar& p2);
+
+        //- The sub-step: dtRemaining, shortened so that the parcel moves at
+        //  most maxLength (maxCo times its cell's length) in the solution
+        //  directions
+        scalar courantLimitedStep
+        (
+            const polyMesh& mesh,
+            const scalar maxLength,
+            const scalar dtRemaining
+        ) const;
+
+        //- The time in [0, h] at which the exact displacement of the
+        //  sub-step, U t + dU t^2 phi2(k t), covers the fraction
+        //  1 - remaining of the track s (two Newton steps from the linear
+        //  estimate)
+        scalar timeAlongTrack
+        (
+            const vector& s,
+            const scalar remaining,
+            const scalar h,
+            const vector& dU,
+            const scalar k
+        ) const;
+
+        //- A non-sphere's principal moments of inertia per unit mass J
+        //  (body frame) and the factors turning the rotational rate of the
+        //  volume-equivalent sphere, k/I_eq, into the axes' rates k/J_i
+        void bodyInertia
+        (
+            const particleShape& shape,
+            vector& J,
+            vector& rateFactors
+        ) const;
+
+        //- The first-order spin after t (the exponential midpoint's
+        //  predictor), arguments as rotate's
+        vector predictSpin
+        (
+            const vector& J,
+            const vector& kAxes,
+            const vector& OmegaGas,
+            const scalar kOmega,
+            const scalar t
+        ) const;
+
+        //- Spin and orientation over t: Euler's equations for a non-sphere
+        //  (the body-axis rates kAxes), the scalar exponential step for a
+        //  sphere (whose orientation is of no consequence: not turned)
+        void rotate
+        (
+            const vector& J,
+            const vector& kAxes,
+            const vector& OmegaGas,
+            const scalar kOmega,
+            const scalar t
+        );
 
 
 public:

@@ -24,19 +24,11 @@ Foam::CloudFunction<CloudType>::CloudFunction
     const word& name
 )
 :
-    name_(name),
-    owner_(owner),
-    dict_(dict)
+    DustyCloudSubModel<CloudType>
+    (
+        name, owner, dict, "cloudFunctions", dict.get<word>("type")
+    )
 {}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-template<class CloudType>
-Foam::fileName Foam::CloudFunction<CloudType>::outputDir() const
-{
-    return owner_.mesh().time().globalPath()/"postProcessing"/name_;
-}
 
 
 // ************************************************************************* //

@@ -46,6 +46,7 @@ SourceFiles
 #ifndef CloudFunction_H
 #define CloudFunction_H
 
+#include "DustyCloudSubModel.H"
 #include "dictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -63,21 +64,9 @@ namespace Foam
 
 template<class CloudType>
 class CloudFunction
+:
+    public DustyCloudSubModel<CloudType>
 {
-protected:
-
-    // Protected Data
-
-        //- The function's name (its sub-dictionary's keyword)
-        const word name_;
-
-        //- The cloud
-        CloudType& owner_;
-
-        //- The function's dictionary
-        const dictionary dict_;
-
-
 public:
 
     //- Runtime type information
@@ -122,12 +111,8 @@ public:
 
     // Member Functions
 
-        const word& name() const { return name_; }
-        const CloudType& owner() const { return owner_; }
-        const dictionary& dict() const { return dict_; }
-
-        //- Its output folder, postProcessing/<name> of the case
-        fileName outputDir() const;
+        //- Its name (its sub-dictionary's keyword in cloudFunctions)
+        const word& name() const { return this->modelName_; }
 
         //- True if its entries change no result of the run (it only
         //  writes): a restart does not compare them

@@ -111,7 +111,7 @@ void Foam::Erosion<CloudType>::write()
             continue;
         }
 
-        const fileName dir(this->outputDir()/runTime.timeName());
+        const fileName dir(this->localPath()/runTime.timeName());
         mkDir(dir);
         OFstream os(dir/pp.name() + ".csv");
         os.precision(10);

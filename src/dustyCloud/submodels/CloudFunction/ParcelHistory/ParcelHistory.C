@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ParcelHistory.H"
+#include "checkedRead.H"
 #include "csvFile.H"
 #include "SortableList.H"
 #include "FixedList.H"
@@ -27,15 +28,8 @@ Foam::ParcelHistory<CloudType>::ParcelHistory
 )
 :
     CloudFunction<CloudType>(dict, owner, name),
-    nParcels_(dict.get<label>("nParcels"))
-{
-    if (nParcels_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "nParcels " << nParcels_ << " must be >= 1"
-            << exit(FatalIOError);
-    }
-}
+    nParcels_(readChecked(dict, "nParcels", allowedLabels::above(1, true)))
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -78,7 +72,7 @@ void Foam::ParcelHistory<CloudType>::postEvolve()
     (
         appendCsv
         (
-            runTime, this->name_ + ".csv",
+            runTime, this->modelName() + ".csv",
             "id,t,x,y,z,Ux,Uy,Uz,omegax,omegay,omegaz"
         )
     );

@@ -12,8 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ParticleSummary.H"
-#include "OFstream.H"
-#include "OSspecific.H"
+#include "jsonObject.H"
 #include "dustyFoamVersion.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -34,36 +33,30 @@ void Foam::ParticleSummary<CloudType>::write()
     const polyBoundaryMesh& pbm = cloud.mesh().boundaryMesh();
     const labelList escaped(c.get<labelList>("escaped"));
 
-    OStringStream os;
-    os.precision(std::numeric_limits<scalar>::max_digits10);
-    os  << "{" << nl
-        << "  \"cloud\": \"" << cloud.cloudName().c_str() << "\"," << nl
-        << "  \"time\": " << runTime.value() << "," << nl
-        << "  \"injected\": " << c.get<label>("injected") << "," << nl
-        << "  \"in_flight\": " << inFlight << "," << nl
-        << "  \"escaped\": " << sum(escaped) << "," << nl
-        << "  \"deposited\": " << c.get<label>("deposited") << "," << nl
-        << "  \"lost\": " << c.get<label>("lost") << "," << nl
-        << "  \"impacts\": " << impacts << "," << nl
-        << "  \"injected_mass_kg\": " << c.get<scalar>("injectedMass") << ","
-        << nl
-        << "  \"injected_energy_J\": " << c.get<scalar>("injectedEnergy")
-        << "," << nl
-        << "  \"escaped_per_patch\": {";
+    wordList patchNames(escaped.size());
     forAll(escaped, patchi)
     {
-        os  << (patchi ? ", " : "") << "\"" << pbm[patchi].name().c_str()
-            << "\": " << escaped[patchi];
+        patchNames[patchi] = pbm[patchi].name();
     }
-    os  << "}," << nl
-        << "  \"ranks\": " << Pstream::nProcs() << "," << nl
-        << "  \"version\": \"" << dustyFoamVersion().c_str() << "\"" << nl
-        << "}" << nl;
 
-    const fileName dir(this->outputDir());
-    mkDir(dir);
-    OFstream(dir/runTime.timeName() + ".json")() << os.str().c_str();
-    OFstream(dir + ".json")() << os.str().c_str();
+    jsonObject json;
+    json.add("cloud", string(cloud.cloudName()));
+    json.add("time", runTime.value());
+    json.add("injected", c.get<label>("injected"));
+    json.add("in_flight", inFlight);
+    json.add("escaped", sum(escaped));
+    json.add("deposited", c.get<label>("deposited"));
+    json.add("lost", c.get<label>("lost"));
+    json.add("impacts", impacts);
+    json.add("injected_mass_kg", c.get<scalar>("injectedMass"));
+    json.add("injected_energy_J", c.get<scalar>("injectedEnergy"));
+    json.add("escaped_per_patch", patchNames, escaped);
+    json.add("ranks", Pstream::nProcs());
+    json.add("version", dustyFoamVersion());
+
+    const fileName dir(this->localPath());
+    json.write(dir/runTime.timeName() + ".json");
+    json.write(dir + ".json");
 }
 
 

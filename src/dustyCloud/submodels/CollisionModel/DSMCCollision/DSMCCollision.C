@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DSMCCollision.H"
+#include "checkedRead.H"
 #include "csvFile.H"
 #include "volFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -234,7 +235,10 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     seed_(0),
     resetInterval_
     (
-        this->coeffDict().template getOrDefault<label>("resetInterval", 1)
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "resetInterval", 1, allowedLabels::nonNegative()
+        )
     ),
     writeTemperature_
     (
@@ -245,9 +249,10 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     ),
     temperatureInterval_
     (
-        this->coeffDict().template getOrDefault<label>
+        readCheckedOrDefault
         (
-            "temperatureInterval", 1
+            this->coeffDict(), "temperatureInterval", 1,
+            allowedLabels::above(1, true)
         )
     ),
     sigmaGMax_(cloud.mesh().nCells(), Zero),
@@ -267,13 +272,19 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 {
     const dictionary& coeffs = this->coeffDict();
 
-    subcellParcels_ = coeffs.template getOrDefault<scalar>("subcellParcels", 0);
-    if (subcellParcels_ != 0 && !(subcellParcels_ >= 1))
+    // 0: no subcells
+    subcellParcels_ =
+        readCheckedOrDefault
+        (
+            coeffs, "subcellParcels", 0, allowedScalars::nonNegative()
+        );
+    if (subcellParcels_ != 0)
     {
-        FatalIOErrorInFunction(coeffs)
-            << "entry subcellParcels = " << subcellParcels_
-            << " out of range: 0 (no subcells) or [1, " << GREAT << ")"
-            << exit(FatalIOError);
+        checkInRange
+        (
+            coeffs, "subcellParcels", subcellParcels_,
+            allowedScalars::above(1, true)
+        );
     }
     if (subcellParcels_ > 0)
     {
@@ -289,29 +300,14 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
         }
     }
 
-    const label seed = coeffs.template getOrDefault<label>("seed", 1);
-    if (seed < 0)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry seed = " << seed << " out of range [0, "
-            << labelMax << "]" << exit(FatalIOError);
-    }
-    seed_ = uint64_t(seed);
-
-    if (resetInterval_ < 0)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry resetInterval = " << resetInterval_
-            << " out of range [0, " << labelMax << "] (0: never)"
-            << exit(FatalIOError);
-    }
-    if (temperatureInterval_ < 1)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry temperatureInterval = " << temperatureInterval_
-            << " out of range [1, " << labelMax << "]"
-            << exit(FatalIOError);
-    }
+    seed_ =
+        uint64_t
+        (
+            readCheckedOrDefault
+            (
+                coeffs, "seed", 1, allowedLabels::nonNegative()
+            )
+        );
 
     // Restart: the majorant and the cumulative collision count
     const fvMesh& mesh = cloud.mesh();
@@ -330,9 +326,14 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
         sigmaGMax_ = f.primitiveField();
     }
 
+    // (a state written by 0.2 kept it in a dictionary dsmc)
     collisionsPerParticle_ =
-        cloud.state().subOrEmptyDict("dsmc")
-       .template getOrDefault<scalar>("collisionsPerParticle", 0);
+        this->template getModelProperty<scalar>
+        (
+            "collisionsPerParticle",
+            cloud.state().subOrEmptyDict("dsmc")
+           .template getOrDefault<scalar>("collisionsPerParticle", 0)
+        );
 
     Info<< "dsmc: a_pn " << kernel_.apn() << ", a_pt " << kernel_.apt()
         << " (beta = " << kernel_.beta() << "), seed " << seed_
@@ -364,33 +365,16 @@ Foam::DSMCCollision<CloudType>::~DSMCCollision()
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::DSMCCollision<CloudType>::collide()
+void Foam::DSMCCollision<CloudType>::packByCell()
 {
-    using constant::mathematical::pi;
-
     CloudType& cloud = this->owner();
-    const fvMesh& mesh = cloud.mesh();
-    const Time& runTime = mesh.time();
-    const label nCells = mesh.nCells();
-    const scalarField& V = mesh.V();
-    const scalar dt = runTime.deltaTValue();
-    const uint64_t timeIndex = uint64_t(runTime.timeIndex());
-
-    if (writeTemperature_ && runTime.timeIndex() == 1)
-    {
-        writeTemperatures(runTime.value() - dt, true);
-    }
-
-    const double start = threadCpuTime();
-
-    // 1. One pass over the cloud: the parcels' data in cloud order, then a
-    //    counting sort by cell into the packed array P_
+    const label nCells = cloud.mesh().nCells();
     const label nP = cloud.size();
     reserve(nP);
 
     cellStart_ = 0;
     {
-        const scalar c = pi*4.0/3.0;
+        const scalar c = constant::mathematical::pi*4.0/3.0;
         label k = 0;
         for (parcelType& p : cloud)
         {
@@ -424,192 +408,272 @@ void Foam::DSMCCollision<CloudType>::collide()
         src_[s] = k;
         touched_[s] = 0;
     }
+}
 
-    const bool reset =
-        resetInterval_ > 0 && (timeIndex % uint64_t(resetInterval_)) == 0;
 
-    // 2. NTC in every cell
-    scalar nCollStep = 0;
-    for (label celli = 0; celli < nCells; ++celli)
+template<class CloudType>
+Foam::scalar Foam::DSMCCollision<CloudType>::sigmaGBound
+(
+    const label k0,
+    const label n,
+    const scalar rMax
+) const
+{
+    // Strict bound: |v_i - v_j| <= 2 max |v_k - <v>|
+    vector vMean(Zero);
+    for (label k = k0; k < k0 + n; ++k)
     {
-        const label k0 = cellStart_[celli];
-        const label n = cellStart_[celli + 1] - k0;
+        vMean += P_[k].v;
+    }
+    vMean /= n;
+    scalar dev2 = 0;
+    for (label k = k0; k < k0 + n; ++k)
+    {
+        dev2 = max(dev2, magSqr(P_[k].v - vMean));
+    }
+    return constant::mathematical::pi*sqr(2*rMax)*2*sqrt(dev2);
+}
 
-        if (n < 2)
+
+template<class CloudType>
+Foam::label Foam::DSMCCollision<CloudType>::partner
+(
+    const label i,
+    const label k0,
+    const label n,
+    const label nSub,
+    counterRandom& rnd
+) const
+{
+    label j = -1;
+    if (nSub > 1)
+    {
+        // The partner from i's subcell unless i is alone there
+        const label a = subOf_[i - k0];
+        const label s0 = subStart_[a];
+        const label m = subStart_[a + 1] - s0;
+        if (m >= 2)
         {
-            if (n == 1)
-            {
-                weightTimeAccum_[celli] += P_[k0].w*dt;
-            }
+            j = k0 + s0 + label(rnd.sample01()*(m - 1));
+        }
+    }
+    if (j < 0)
+    {
+        j = k0 + label(rnd.sample01()*(n - 1));
+    }
+    if (j >= i)
+    {
+        ++j;
+    }
+    return j;
+}
+
+
+template<class CloudType>
+bool Foam::DSMCCollision<CloudType>::collidePair
+(
+    const label i,
+    const label j,
+    const vector& nij,
+    const bool equalWeights,
+    const scalar wPair,
+    counterRandom& rnd,
+    scalar& realColl
+)
+{
+    const scalar mi = P_[i].m, ri = P_[i].r, Ii = 0.4*mi*ri*ri;
+    const scalar mj = P_[j].m, rj = P_[j].r, Ij = 0.4*mj*rj*rj;
+
+    if (equalWeights)
+    {
+        if
+        (
+            !kernel_.collide
+            (
+                mi, ri, Ii, P_[i].v, P_[i].omega,
+                mj, rj, Ij, P_[j].v, P_[j].omega, nij
+            )
+        )
+        {
+            return false;
+        }
+        touched_[i] = 1;
+        touched_[j] = 1;
+        realColl += P_[i].w + P_[j].w;
+        return true;
+    }
+
+    vector vi(P_[i].v), oi(P_[i].omega), vj(P_[j].v), oj(P_[j].omega);
+    if (!kernel_.collide(mi, ri, Ii, vi, oi, mj, rj, Ij, vj, oj, nij))
+    {
+        return false;
+    }
+
+    // The lighter parcel always, the heavier one with probability
+    // w_light/w_heavy
+    const scalar pi_ = P_[j].w/wPair;
+    const scalar pj_ = P_[i].w/wPair;
+    const scalar u = rnd.sample01();
+    if (pi_ >= 1 || u < pi_)
+    {
+        P_[i].v = vi;
+        P_[i].omega = oi;
+        touched_[i] = 1;
+        realColl += P_[i].w;
+    }
+    if (pj_ >= 1 || u < pj_)
+    {
+        P_[j].v = vj;
+        P_[j].omega = oj;
+        touched_[j] = 1;
+        realColl += P_[j].w;
+    }
+    return true;
+}
+
+
+template<class CloudType>
+Foam::label Foam::DSMCCollision<CloudType>::collideInCell
+(
+    const label celli,
+    const bool reset,
+    const scalar dt,
+    const uint64_t timeIndex
+)
+{
+    using constant::mathematical::pi;
+
+    const label k0 = cellStart_[celli];
+    const label n = cellStart_[celli + 1] - k0;
+
+    if (n < 2)
+    {
+        if (n == 1)
+        {
+            weightTimeAccum_[celli] += P_[k0].w*dt;
+        }
+        return 0;
+    }
+
+    scalar wMax = 0, wMin = GREAT, sw = 0, rMax = 0;
+    for (label k = k0; k < k0 + n; ++k)
+    {
+        wMax = max(wMax, P_[k].w);
+        wMin = min(wMin, P_[k].w);
+        sw += P_[k].w;
+        rMax = max(rMax, P_[k].r);
+    }
+    weightTimeAccum_[celli] += sw*dt;
+    const bool equalWeights = (wMax - wMin) <= 1e-12*wMax;
+
+    scalar sgMax = sigmaGMax_[celli];
+    if (sgMax <= 0 || reset)
+    {
+        sgMax = sigmaGBound(k0, n, rMax);
+        if (sgMax <= 0)
+        {
+            return 0;
+        }
+    }
+
+    const label nSub =
+        (subcellParcels_ > 0 && n >= 2*subcellParcels_)
+      ? sortSubcells(celli, k0, n)
+      : 1;
+
+    counterRandom rnd(seed_, timeIndex, uint64_t(celli));
+
+    const scalar cand =
+        min
+        (
+            0.5*n*(n - 1)*wMax*sgMax*dt/this->owner().mesh().V()[celli],
+            scalar(labelMax/2)
+        );
+    label nCand = label(cand);
+    if (rnd.sample01() < cand - nCand)
+    {
+        ++nCand;
+    }
+
+    label nColl = 0;
+    scalar realColl = 0;
+
+    for (label c = 0; c < nCand; ++c)
+    {
+        const label i = k0 + label(rnd.sample01()*n);
+        const label j = partner(i, k0, n, nSub, rnd);
+
+        const vector g(P_[j].v - P_[i].v);
+        const scalar sg = pi*sqr(P_[i].r + P_[j].r)*mag(g);
+        if (sg > sgMax)
+        {
+            sgMax = sg;
+        }
+
+        const scalar wPair = max(P_[i].w, P_[j].w);
+        if (rnd.sample01()*sgMax*wMax >= sg*wPair)
+        {
             continue;
         }
 
-        scalar wMax = 0, wMin = GREAT, sw = 0, rMax = 0;
-        for (label k = k0; k < k0 + n; ++k)
+        const scalar u1 = rnd.sample01();
+        const scalar u2 = rnd.sample01();
+        const vector nij(roughSphereCollision::sampleContactNormal(g, u1, u2));
+
+        if (collidePair(i, j, nij, equalWeights, wPair, rnd, realColl))
         {
-            wMax = max(wMax, P_[k].w);
-            wMin = min(wMin, P_[k].w);
-            sw += P_[k].w;
-            rMax = max(rMax, P_[k].r);
+            ++nColl;
         }
-        weightTimeAccum_[celli] += sw*dt;
-        const bool equalWeights = (wMax - wMin) <= 1e-12*wMax;
+    }
 
-        scalar sgMax = sigmaGMax_[celli];
-        if (sgMax <= 0 || reset)
-        {
-            // Strict bound: |v_i - v_j| <= 2 max |v_k - <v>|
-            vector vMean(Zero);
-            for (label k = k0; k < k0 + n; ++k)
-            {
-                vMean += P_[k].v;
-            }
-            vMean /= n;
-            scalar dev2 = 0;
-            for (label k = k0; k < k0 + n; ++k)
-            {
-                dev2 = max(dev2, magSqr(P_[k].v - vMean));
-            }
-            sgMax = pi*sqr(2*rMax)*2*sqrt(dev2);
-            if (sgMax <= 0)
-            {
-                continue;
-            }
-        }
+    // Collisions per real particle in this step: above 1 the time step
+    // does not resolve the collision time (warned once)
+    if (realColl > sw && !warnedDt_)
+    {
+        warnedDt_ = true;
+        WarningInFunction
+            << "cell " << celli << " at t = "
+            << this->owner().mesh().time().timeName()
+            << ": " << realColl/sw << " collisions per particle in one"
+            << " step (" << n << " parcels); a smaller time step"
+            << " resolves the collision time better" << endl;
+    }
 
-        const label nSub =
-            (subcellParcels_ > 0 && n >= 2*subcellParcels_)
-          ? sortSubcells(celli, k0, n)
-          : 1;
+    sigmaGMax_[celli] = sgMax;
+    nCollAccum_[celli] += nColl;
+    realCollAccum_[celli] += realColl;
+    realCollSinceRow_ += realColl;
+    return nColl;
+}
 
-        counterRandom rnd(seed_, timeIndex, uint64_t(celli));
 
-        const scalar cand =
-            min(0.5*n*(n - 1)*wMax*sgMax*dt/V[celli], scalar(labelMax/2));
-        label nCand = label(cand);
-        if (rnd.sample01() < cand - nCand)
-        {
-            ++nCand;
-        }
+template<class CloudType>
+void Foam::DSMCCollision<CloudType>::collide()
+{
+    CloudType& cloud = this->owner();
+    const fvMesh& mesh = cloud.mesh();
+    const Time& runTime = mesh.time();
+    const scalar dt = runTime.deltaTValue();
+    const uint64_t timeIndex = uint64_t(runTime.timeIndex());
 
-        label nColl = 0;
-        scalar realColl = 0;
+    if (writeTemperature_ && runTime.timeIndex() == 1)
+    {
+        writeTemperatures(runTime.value() - dt, true);
+    }
 
-        for (label c = 0; c < nCand; ++c)
-        {
-            const label i = k0 + label(rnd.sample01()*n);
-            label j = -1;
-            if (nSub > 1)
-            {
-                // The partner from i's subcell unless i is alone there
-                const label a = subOf_[i - k0];
-                const label s0 = subStart_[a];
-                const label m = subStart_[a + 1] - s0;
-                if (m >= 2)
-                {
-                    j = k0 + s0 + label(rnd.sample01()*(m - 1));
-                }
-            }
-            if (j < 0)
-            {
-                j = k0 + label(rnd.sample01()*(n - 1));
-            }
-            if (j >= i)
-            {
-                ++j;
-            }
+    const double start = threadCpuTime();
 
-            const vector g(P_[j].v - P_[i].v);
-            const scalar sg = pi*sqr(P_[i].r + P_[j].r)*mag(g);
-            if (sg > sgMax)
-            {
-                sgMax = sg;
-            }
+    // 1. The parcels' data in cloud order, sorted by cell into P_
+    packByCell();
+    const label nP = cloud.size();
 
-            const scalar wPair = max(P_[i].w, P_[j].w);
-            if (rnd.sample01()*sgMax*wMax >= sg*wPair)
-            {
-                continue;
-            }
-
-            const scalar u1 = rnd.sample01();
-            const scalar u2 = rnd.sample01();
-            const vector nij(roughSphereCollision::sampleContactNormal(g, u1, u2));
-
-            const scalar mi = P_[i].m, ri = P_[i].r, Ii = 0.4*mi*ri*ri;
-            const scalar mj = P_[j].m, rj = P_[j].r, Ij = 0.4*mj*rj*rj;
-
-            if (equalWeights)
-            {
-                if
-                (
-                    kernel_.collide
-                    (
-                        mi, ri, Ii, P_[i].v, P_[i].omega,
-                        mj, rj, Ij, P_[j].v, P_[j].omega, nij
-                    )
-                )
-                {
-                    touched_[i] = 1;
-                    touched_[j] = 1;
-                    ++nColl;
-                    realColl += P_[i].w + P_[j].w;
-                }
-            }
-            else
-            {
-                vector vi(P_[i].v), oi(P_[i].omega), vj(P_[j].v), oj(P_[j].omega);
-                if
-                (
-                    !kernel_.collide
-                    (
-                        mi, ri, Ii, vi, oi, mj, rj, Ij, vj, oj, nij
-                    )
-                )
-                {
-                    continue;
-                }
-                ++nColl;
-
-                // The lighter parcel always, the heavier one with
-                // probability w_light/w_heavy
-                const scalar pi_ = P_[j].w/wPair;
-                const scalar pj_ = P_[i].w/wPair;
-                const scalar u = rnd.sample01();
-                if (pi_ >= 1 || u < pi_)
-                {
-                    P_[i].v = vi;
-                    P_[i].omega = oi;
-                    touched_[i] = 1;
-                    realColl += P_[i].w;
-                }
-                if (pj_ >= 1 || u < pj_)
-                {
-                    P_[j].v = vj;
-                    P_[j].omega = oj;
-                    touched_[j] = 1;
-                    realColl += P_[j].w;
-                }
-            }
-        }
-
-        // Collisions per real particle in this step: above 1 the time
-        // step does not resolve the collision time (warned once)
-        if (realColl > sw && !warnedDt_)
-        {
-            warnedDt_ = true;
-            WarningInFunction
-                << "cell " << celli << " at t = " << runTime.timeName()
-                << ": " << realColl/sw << " collisions per particle in one"
-                << " step (" << n << " parcels); a smaller time step"
-                << " resolves the collision time better" << endl;
-        }
-
-        sigmaGMax_[celli] = sgMax;
-        nCollAccum_[celli] += nColl;
-        realCollAccum_[celli] += realColl;
-        realCollSinceRow_ += realColl;
-        nCollStep += nColl;
+    // 2. NTC in every cell
+    const bool reset =
+        resetInterval_ > 0 && (timeIndex % uint64_t(resetInterval_)) == 0;
+    scalar nCollStep = 0;
+    for (label celli = 0; celli < mesh.nCells(); ++celli)
+    {
+        nCollStep += collideInCell(celli, reset, dt, timeIndex);
     }
 
     // 3. Write the changed velocities back
@@ -693,9 +757,7 @@ void Foam::DSMCCollision<CloudType>::write() const
     self.weightTimeAccum_ = 0;
     self.nStepsAccum_ = 0;
 
-    dictionary st;
-    st.add("collisionsPerParticle", collisionsPerParticle_);
-    cloud.state().set("dsmc", st);
+    self.setModelProperty("collisionsPerParticle", collisionsPerParticle_);
 }
 
 

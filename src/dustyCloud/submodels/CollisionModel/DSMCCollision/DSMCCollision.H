@@ -317,6 +317,56 @@ private:
         //- Append the global granular temperatures etc. to the csv files
         void writeTemperatures(const scalar t, const bool before);
 
+        //- Step 1 of collide: the parcels' data in cloud order, then a
+        //  counting sort by cell into P_
+        void packByCell();
+
+        //- A strict majorant of sigma g among the n parcels from k0 (the
+        //  largest radius rMax)
+        scalar sigmaGBound
+        (
+            const label k0,
+            const label n,
+            const scalar rMax
+        ) const;
+
+        //- The collision partner of parcel i among the n parcels of its
+        //  cell from k0: from i's subcell (of nSub) unless i is alone there
+        label partner
+        (
+            const label i,
+            const label k0,
+            const label n,
+            const label nSub,
+            counterRandom& rnd
+        ) const;
+
+        //- Collide the accepted pair (i, j) along nij: both parcels if
+        //  the weights are equal, else each with the probability of the
+        //  weight ratio (Bird's weighted scheme); adds the real collisions
+        //  to realColl.
+        //  False if the kernel found the pair separating.
+        bool collidePair
+        (
+            const label i,
+            const label j,
+            const vector& nij,
+            const bool equalWeights,
+            const scalar wPair,
+            counterRandom& rnd,
+            scalar& realColl
+        );
+
+        //- Bird's NTC in one cell (see Description), the binary collision
+        //  of eqs. (13)-(15); the number of collisions
+        label collideInCell
+        (
+            const label celli,
+            const bool reset,
+            const scalar dt,
+            const uint64_t timeIndex
+        );
+
 
 public:
 

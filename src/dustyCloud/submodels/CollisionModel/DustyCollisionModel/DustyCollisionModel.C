@@ -23,9 +23,7 @@ Foam::DustyCollisionModel<CloudType>::DustyCollisionModel
     const word& type
 )
 :
-    dict_(dict),
-    owner_(owner),
-    coeffDict_(dict.subOrEmptyDict(type + "Coeffs"))
+    DustyCloudSubModel<CloudType>(owner, dict, "collision", type)
 {}
 
 

@@ -30,6 +30,7 @@ SourceFiles
 #ifndef DustyCollisionModel_H
 #define DustyCollisionModel_H
 
+#include "DustyCloudSubModel.H"
 #include "IOdictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -45,21 +46,9 @@ namespace Foam
 
 template<class CloudType>
 class DustyCollisionModel
+:
+    public DustyCloudSubModel<CloudType>
 {
-protected:
-
-    // Protected Data
-
-        //- The cloud's properties
-        const dictionary& dict_;
-
-        //- The cloud
-        CloudType& owner_;
-
-        //- The model's coefficients (<model>Coeffs, empty if absent)
-        const dictionary coeffDict_;
-
-
 public:
 
     //- Runtime type information
@@ -102,11 +91,6 @@ public:
 
 
     // Member Functions
-
-        const CloudType& owner() const { return owner_; }
-        CloudType& owner() { return owner_; }
-        const dictionary& dict() const { return dict_; }
-        const dictionary& coeffDict() const { return coeffDict_; }
 
         //- Collide the parcels of the current time step
         virtual void collide() = 0;

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "erosionModel.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -41,16 +42,11 @@ Foam::erosionModel::erosionModel(const dictionary& dict, const word& type)
 
     // Handbook densities: aluminium alloy 6061, carbon steel
     wallDensity_ =
-        dict.getOrDefault<scalar>
+        readCheckedOrDefault
         (
-            "wallDensity", materialIndex() == 0 ? 2700 : 7850
+            dict, "wallDensity", materialIndex() == 0 ? 2700 : 7850,
+            allowedScalars::positive()
         );
-    if (wallDensity_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "wallDensity " << wallDensity_ << " must be > 0"
-            << exit(FatalIOError);
-    }
 }
 
 
@@ -97,18 +93,11 @@ Foam::scalar Foam::erosionModel::readCoeff
     const scalar upper
 ) const
 {
-    const scalar value =
-        coeffs_.getOrDefault<scalar>
-        (
-            name, materialIndex() == 0 ? aluminium : steel
-        );
-    if (value < lower || value > upper)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << name << " " << value << " out of range [" << lower << ", "
-            << upper << "]" << exit(FatalIOError);
-    }
-    return value;
+    return readCheckedOrDefault
+    (
+        coeffs_, name, materialIndex() == 0 ? aluminium : steel,
+        allowedScalars::closed(lower, upper)
+    );
 }
 
 

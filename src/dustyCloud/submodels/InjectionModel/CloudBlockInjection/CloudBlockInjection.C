@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "CloudBlockInjection.H"
+#include "checkedRead.H"
 #include "meshSearch.H"
 #include "randomOrientation.H"
 #include "clockTime.H"
@@ -18,27 +19,6 @@ License
 #include "streamSeed.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class CloudType>
-Foam::scalar Foam::CloudBlockInjection<CloudType>::readInRange
-(
-    const word& key,
-    const scalar lo,
-    const scalar hi,
-    const bool closedHi
-) const
-{
-    const scalar v = this->coeffDict().template get<scalar>(key);
-    if (!(v > lo) || (closedHi ? v > hi : !(v < hi)))
-    {
-        FatalIOErrorInFunction(this->coeffDict())
-            << "entry " << key << " = " << v << " out of range ("
-            << lo << ", " << hi << (closedHi ? "]" : ")")
-            << exit(FatalIOError);
-    }
-    return v;
-}
-
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -64,15 +44,30 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     DustyInjectionModel<CloudType>(dict, cloud, type),
     SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
     origin_(this->coeffDict().template get<vector>("origin")),
-    length_(readInRange("length", 0, GREAT)),
-    width_(readInRange("width", 0, GREAT)),
-    volumeFraction_(readInRange("volumeFraction", 0, 1)),
-    nParcels_(this->coeffDict().template get<label>("nParcels")),
-    density_(readInRange("density", 0, GREAT)),
+    length_(readChecked(this->coeffDict(), "length", allowedScalars::positive())),
+    width_(readChecked(this->coeffDict(), "width", allowedScalars::positive())),
+    volumeFraction_
+    (
+        readChecked
+        (
+            this->coeffDict(), "volumeFraction", allowedScalars::open(0, 1)
+        )
+    ),
+    nParcels_
+    (
+        readChecked(this->coeffDict(), "nParcels", allowedLabels::above(1, true))
+    ),
+    density_(readChecked(this->coeffDict(), "density", allowedScalars::positive())),
     gasVelocity_(true),
     U0_(Zero),
     omega0_(this->coeffDict().template getOrDefault<vector>("omega", Zero)),
-    seed_(this->coeffDict().template getOrDefault<label>("seed", 1)),
+    seed_
+    (
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "seed", 1, allowedLabels::nonNegative()
+        )
+    ),
     size_(sizeDistribution::New(this->coeffDict().subDict("sizeDistribution"))),
     shapes_(this->coeffDict().subDict("shapes")),
     injected_(false),
@@ -81,12 +76,6 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
 {
     const dictionary& coeffs = this->coeffDict();
 
-    if (nParcels_ < 1)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry nParcels = " << nParcels_ << " must be >= 1"
-            << exit(FatalIOError);
-    }
     if (coeffs.subDict("shapes").found("a"))
     {
         FatalIOErrorInFunction(coeffs.subDict("shapes"))
@@ -115,8 +104,7 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     cloud.setCutDepth(shapes_.cut());
 
     injected_ =
-        cloud.state().subOrEmptyDict("injection")
-       .template getOrDefault<bool>("injected", false);
+        this->template getBaseProperty<bool>("injected", false);
 }
 
 
@@ -295,18 +283,6 @@ void Foam::CloudBlockInjection<CloudType>::addCandidate
 
 
 template<class CloudType>
-void Foam::CloudBlockInjection<CloudType>::setState
-(
-    const word& key,
-    const dictionary& value
-)
-{
-    dictionary& st = this->owner().state();
-    st.set(key, value);
-}
-
-
-template<class CloudType>
 void Foam::CloudBlockInjection<CloudType>::inject()
 {
     CloudType& cloud = this->owner();
@@ -363,10 +339,8 @@ void Foam::CloudBlockInjection<CloudType>::inject()
     }
 
     injected_ = true;
-    dictionary st;
-    st.add("injected", true);
-    st.add("nParticle", nParticle_);
-    setState("injection", st);
+    this->setBaseProperty("injected", true);
+    this->setBaseProperty("nParticle", nParticle_);
 
     Info<< "cloudBlock: " << nFoundTotal << " of " << nParcels_
         << " parcels injected at t = " << runTime.timeName()

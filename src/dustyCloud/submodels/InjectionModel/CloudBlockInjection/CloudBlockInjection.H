@@ -147,19 +147,6 @@ protected:
         //- Add candidate i at position x in cell celli
         void addCandidate(const label i, const point& x, const label celli);
 
-        //- Record the injection state in the cloud's state dictionary
-        void setState(const word& key, const dictionary& value);
-
-        //- Read a scalar entry in (lo, hi); FatalIOError naming it
-        scalar readInRange
-        (
-            const word& key,
-            const scalar lo,
-            const scalar hi,
-            const bool closedHi = false
-        ) const;
-
-
 public:
 
     //- Runtime type information

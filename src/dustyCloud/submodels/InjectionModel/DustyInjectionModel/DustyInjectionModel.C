@@ -23,9 +23,7 @@ Foam::DustyInjectionModel<CloudType>::DustyInjectionModel
     const word& type
 )
 :
-    dict_(dict),
-    owner_(owner),
-    coeffDict_(dict.subOrEmptyDict(type + "Coeffs"))
+    DustyCloudSubModel<CloudType>(owner, dict, "injection", type)
 {}
 
 

@@ -31,6 +31,7 @@ SourceFiles
 #ifndef DustyInjectionModel_H
 #define DustyInjectionModel_H
 
+#include "DustyCloudSubModel.H"
 #include "IOdictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -46,21 +47,9 @@ namespace Foam
 
 template<class CloudType>
 class DustyInjectionModel
+:
+    public DustyCloudSubModel<CloudType>
 {
-protected:
-
-    // Protected Data
-
-        //- The cloud's properties
-        const dictionary& dict_;
-
-        //- The cloud
-        CloudType& owner_;
-
-        //- The model's coefficients (<model>Coeffs, empty if absent)
-        const dictionary coeffDict_;
-
-
 public:
 
     //- Runtime type information
@@ -103,11 +92,6 @@ public:
 
 
     // Member Functions
-
-        const CloudType& owner() const { return owner_; }
-        CloudType& owner() { return owner_; }
-        const dictionary& dict() const { return dict_; }
-        const dictionary& coeffDict() const { return coeffDict_; }
 
         //- Inject the parcels of the current time step
         virtual void inject() = 0;

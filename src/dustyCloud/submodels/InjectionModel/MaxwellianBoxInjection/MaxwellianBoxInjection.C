@@ -11,41 +11,11 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "MaxwellianBoxInjection.H"
+#include "checkedRead.H"
 #include "particleShape.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class CloudType>
-Foam::scalar Foam::MaxwellianBoxInjection<CloudType>::readInRange
-(
-    const word& key,
-    const scalar lo,
-    const scalar hi,
-    const bool closedLo,
-    const scalar deflt
-) const
-{
-    const dictionary& coeffs = this->coeffDict();
-    if (deflt == -VGREAT && !coeffs.found(key))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry " << key << " missing" << exit(FatalIOError);
-    }
-    const scalar v =
-        deflt == -VGREAT
-      ? coeffs.template get<scalar>(key)
-      : coeffs.template getOrDefault<scalar>(key, deflt);
-    if ((closedLo ? !(v >= lo) : !(v > lo)) || !(v < hi))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry " << key << " = " << v << " out of range "
-            << (closedLo ? "[" : "(") << lo << ", " << hi << ")"
-            << exit(FatalIOError);
-    }
-    return v;
-}
-
 
 template<class CloudType>
 void Foam::MaxwellianBoxInjection<CloudType>::addParcel
@@ -209,19 +179,53 @@ Foam::MaxwellianBoxInjection<CloudType>::MaxwellianBoxInjection
 :
     DustyInjectionModel<CloudType>(dict, cloud, typeName),
     SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
-    numberDensity_(readInRange("numberDensity", 0, VGREAT, false)),
-    nParcels_(this->coeffDict().template getOrDefault<label>("nParcels", 0)),
+    numberDensity_
+    (
+        readChecked
+        (
+            this->coeffDict(), "numberDensity", allowedScalars::positive()
+        )
+    ),
+    nParcels_
+    (
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "nParcels", 0, allowedLabels::nonNegative()
+        )
+    ),
     parcelsPerCell_
     (
-        this->coeffDict().template getOrDefault<label>("parcelsPerCell", 0)
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "parcelsPerCell", 0, allowedLabels::nonNegative()
+        )
     ),
-    weightSpread_(readInRange("weightSpread", 0, 1, true, 0)),
-    density_(readInRange("density", 0, VGREAT, false)),
-    d_(readInRange("d", 0, VGREAT, false)),
+    weightSpread_
+    (
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "weightSpread", 0,
+            allowedScalars(0, 1, false, true)
+        )
+    ),
+    density_(readChecked(this->coeffDict(), "density", allowedScalars::positive())),
+    d_(readChecked(this->coeffDict(), "d", allowedScalars::positive())),
     U0_(this->coeffDict().template getOrDefault<vector>("U", Zero)),
-    Ttr_(readInRange("Ttr", 0, VGREAT, false)),
-    Trot_(readInRange("Trot", 0, VGREAT, true, 0)),
-    seed_(this->coeffDict().template getOrDefault<label>("seed", 1)),
+    Ttr_(readChecked(this->coeffDict(), "Ttr", allowedScalars::positive())),
+    Trot_
+    (
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "Trot", 0, allowedScalars::nonNegative()
+        )
+    ),
+    seed_
+    (
+        readCheckedOrDefault
+        (
+            this->coeffDict(), "seed", 1, allowedLabels::nonNegative()
+        )
+    ),
     injected_(false)
 {
     const dictionary& coeffs = this->coeffDict();
@@ -233,22 +237,9 @@ Foam::MaxwellianBoxInjection<CloudType>::MaxwellianBoxInjection
             << " parcelsPerCell (>= 1); read nParcels " << nParcels_
             << ", parcelsPerCell " << parcelsPerCell_ << exit(FatalIOError);
     }
-    if (nParcels_ < 0 || parcelsPerCell_ < 0)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entries nParcels, parcelsPerCell must be >= 1"
-            << exit(FatalIOError);
-    }
-    if (seed_ < 0)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry seed = " << seed_ << " out of range [0, "
-            << labelMax << "]" << exit(FatalIOError);
-    }
 
     injected_ =
-        cloud.state().subOrEmptyDict("injection")
-       .template getOrDefault<bool>("injected", false);
+        this->template getBaseProperty<bool>("injected", false);
 }
 
 
@@ -274,9 +265,7 @@ void Foam::MaxwellianBoxInjection<CloudType>::inject()
     }
 
     injected_ = true;
-    dictionary st;
-    st.add("injected", true);
-    this->owner().state().set("injection", st);
+    this->setBaseProperty("injected", true);
 }
 
 

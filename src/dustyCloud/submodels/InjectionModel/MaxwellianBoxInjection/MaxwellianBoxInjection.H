@@ -116,16 +116,6 @@ class MaxwellianBoxInjection
 
     // Private Member Functions
 
-        //- Read a scalar entry in [lo, hi) or (lo, hi); FatalIOError naming it
-        scalar readInRange
-        (
-            const word& key,
-            const scalar lo,
-            const scalar hi,
-            const bool closedLo,
-            const scalar deflt = -VGREAT
-        ) const;
-
         //- Add a parcel at x in celli with weight w, velocities from rnd
         void addParcel
         (

@@ -121,14 +121,14 @@ void Foam::PatchInflowInjection<CloudType>::checkStep() const
 template<class CloudType>
 void Foam::PatchInflowInjection<CloudType>::readDone()
 {
-    const dictionary& st =
-        this->owner().state().subOrEmptyDict("injection");
     done_.resize(this->nParcels_);
     done_.reset();
-    nLost_ = st.getOrDefault<label>("lost", 0);
-    if (st.found("doneRuns"))
+    nLost_ = this->template getBaseProperty<label>("lost", 0);
     {
-        const labelList runs(st.get<labelList>("doneRuns"));
+        const labelList runs
+        (
+            this->template getBaseProperty<labelList>("doneRuns", labelList())
+        );
         for (label r = 0; r + 1 < runs.size(); r += 2)
         {
             for (label i = runs[r]; i < runs[r] + runs[r + 1]; ++i)
@@ -141,65 +141,46 @@ void Foam::PatchInflowInjection<CloudType>::readDone()
 
 
 template<class CloudType>
-void Foam::PatchInflowInjection<CloudType>::inject()
+void Foam::PatchInflowInjection<CloudType>::orderPending()
 {
-    CloudType& cloud = this->owner();
-    const fvMesh& mesh = cloud.mesh();
-    const Time& runTime = mesh.time();
+    this->generate();
+    readDone();
 
-    // Time at the start of this step
-    const scalar t0 = runTime.value() - runTime.deltaTValue();
-    if (t0 + 0.5*runTime.deltaTValue() < this->SOI_)
+    // Entering order: furthest downstream first
+    const vector e(normalised(streamVelocity_));
+    SortableList<scalar> key(this->nParcels_);
+    forAll(key, i)
     {
-        return;
+        key[i] = -(this->positions_[i] & e);
     }
-
-    if (!generated_)
+    key.sort();
+    DynamicList<label> pending(this->nParcels_);
+    for (const label i : key.indices())
     {
-        this->generate();
-        readDone();
-
-        // Entering order: furthest downstream first
-        const vector e(normalised(streamVelocity_));
-        SortableList<scalar> key(this->nParcels_);
-        forAll(key, i)
+        if (!done_.test(i))
         {
-            key[i] = -(this->positions_[i] & e);
+            pending.append(i);
         }
-        key.sort();
-        DynamicList<label> pending(this->nParcels_);
-        for (const label i : key.indices())
-        {
-            if (!done_.test(i))
-            {
-                pending.append(i);
-            }
-        }
-        pending_.transfer(pending);
-        generated_ = true;
     }
+    pending_.transfer(pending);
+    generated_ = true;
+}
 
-    if (pending_.empty())
-    {
-        this->injected_ = true;
-        return;
-    }
 
-    const clockTime clock;
-
+template<class CloudType>
+Foam::label Foam::PatchInflowInjection<CloudType>::locatePending
+(
+    const vector& shift,
+    DynamicList<label>& found,
+    DynamicList<label>& stillPending
+)
+{
     // Global bounds: along the stream direction, where the mesh starts/ends
     const vector e(normalised(streamVelocity_));
     scalar sMin, sMax;
     streamExtent(sMin, sMax);
 
-    const scalar dt = t0 - this->SOI_;
-    const vector shift(streamVelocity_*dt);
-
     label seedCell = -1;
-
-    DynamicList<label> found;
-    DynamicList<label> stillPending(pending_.size());
-
     label i0 = 0;
     for (; i0 < pending_.size(); ++i0)
     {
@@ -230,14 +211,19 @@ void Foam::PatchInflowInjection<CloudType>::inject()
             stillPending.append(i);
         }
     }
+    return i0;
+}
 
-    // Nothing has reached the mesh yet: the same on every rank (the
-    // candidates and the pending list are global), so no exchange
-    if (i0 == 0)
-    {
-        return;
-    }
 
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::settlePending
+(
+    const vector& shift,
+    const labelList& found,
+    const labelList& stillPending,
+    const label i0
+)
+{
     // All ranks learn what was found anywhere
     List<labelList> allFound(Pstream::nProcs());
     allFound[Pstream::myProcNo()] = found;
@@ -277,7 +263,7 @@ void Foam::PatchInflowInjection<CloudType>::inject()
             ++nLost_;
             if (Pstream::master())
             {
-                cloud.recordLostInjection
+                this->owner().recordLostInjection
                 (
                     this->positions_[k] + shift,
                     "it passed the whole mesh within one step of deltaT"
@@ -297,6 +283,48 @@ void Foam::PatchInflowInjection<CloudType>::inject()
         newPending.append(pending_[k]);
     }
     pending_.transfer(newPending);
+}
+
+
+template<class CloudType>
+void Foam::PatchInflowInjection<CloudType>::inject()
+{
+    const Time& runTime = this->owner().mesh().time();
+
+    // Time at the start of this step
+    const scalar t0 = runTime.value() - runTime.deltaTValue();
+    if (t0 + 0.5*runTime.deltaTValue() < this->SOI_)
+    {
+        return;
+    }
+
+    if (!generated_)
+    {
+        orderPending();
+    }
+
+    if (pending_.empty())
+    {
+        this->injected_ = true;
+        return;
+    }
+
+    const clockTime clock;
+
+    const vector shift(streamVelocity_*(t0 - this->SOI_));
+
+    DynamicList<label> found;
+    DynamicList<label> stillPending(pending_.size());
+    const label i0 = locatePending(shift, found, stillPending);
+
+    // Nothing has reached the mesh yet: the same on every rank (the
+    // candidates and the pending list are global), so no exchange
+    if (i0 == 0)
+    {
+        return;
+    }
+
+    settlePending(shift, found, stillPending, i0);
 
     this->locateTime_ += clock.elapsedTime();
     this->injected_ = pending_.empty();
@@ -335,14 +363,11 @@ void Foam::PatchInflowInjection<CloudType>::write() const
         }
     }
 
-    dictionary st;
-    st.add("doneRuns", runs);
-    st.add("lost", nLost_);
-    st.add("nParticle", this->nParticle_);
-    const_cast<PatchInflowInjection<CloudType>&>(*this).setState
-    (
-        "injection", st
-    );
+    PatchInflowInjection<CloudType>& self =
+        const_cast<PatchInflowInjection<CloudType>&>(*this);
+    self.setBaseProperty("doneRuns", labelList(runs));
+    self.setBaseProperty("lost", nLost_);
+    self.setBaseProperty("nParticle", this->nParticle_);
 }
 
 

@@ -88,6 +88,30 @@ class PatchInflowInjection
         //- Refuse a time step that carries the cloud over the mesh
         void checkStep() const;
 
+        //- Generate the candidates and order those not yet injected
+        //  (furthest downstream first)
+        void orderPending();
+
+        //- Locate the pending candidates shifted by shift on this rank:
+        //  found (those passed the whole mesh as -1 - i) and stillPending;
+        //  the index of the first still upstream of the mesh
+        label locatePending
+        (
+            const vector& shift,
+            DynamicList<label>& found,
+            DynamicList<label>& stillPending
+        );
+
+        //- Share what every rank found: mark them done, count (and report)
+        //  those that passed the whole mesh as lost, keep the rest pending
+        void settlePending
+        (
+            const vector& shift,
+            const labelList& found,
+            const labelList& stillPending,
+            const label i0
+        );
+
 
 public:
 

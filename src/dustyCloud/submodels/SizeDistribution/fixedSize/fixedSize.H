@@ -28,6 +28,7 @@ SourceFiles
 #define fixedSize_H
 
 #include "sizeDistribution.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -48,7 +49,7 @@ public:
 
     explicit fixedSize(const dictionary& dict)
     :
-        d_(readPositive(dict, "d"))
+        d_(readChecked(dict, "d", allowedScalars::positive()))
     {}
 
     virtual scalar sample(Random&) const { return d_; }

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "lognormal.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,24 +26,16 @@ namespace sizeDistributions
 
 Foam::sizeDistributions::lognormal::lognormal(const dictionary& dict)
 :
-    dpm_(readPositive(dict, "mostProbable")),
+    dpm_(readChecked(dict, "mostProbable", allowedScalars::positive())),
     lnSigma_(0),
     dg_(0),
-    minD_(dict.getOrDefault<scalar>("minD", 0)),
-    maxD_(dict.getOrDefault<scalar>("maxD", GREAT))
+    minD_(readCheckedOrDefault(dict, "minD", 0, allowedScalars::nonNegative())),
+    maxD_
+    (
+        readCheckedOrDefault(dict, "maxD", GREAT, allowedScalars::above(minD_))
+    )
 {
-    const scalar sigma = dict.get<scalar>("sigma");
-    if (!(sigma > 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry sigma = " << sigma << " must be > 1" << exit(FatalIOError);
-    }
-    if (minD_ < 0 || maxD_ <= minD_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "need 0 <= minD < maxD (minD " << minD_ << ", maxD " << maxD_
-            << ")" << exit(FatalIOError);
-    }
+    const scalar sigma = readChecked(dict, "sigma", allowedScalars::above(1));
     lnSigma_ = log(sigma);
     dg_ = dpm_*exp(sqr(lnSigma_));
 }

@@ -46,21 +46,5 @@ Foam::autoPtr<Foam::sizeDistribution> Foam::sizeDistribution::New
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::sizeDistribution::readPositive
-(
-    const dictionary& dict,
-    const word& key
-)
-{
-    const scalar v = dict.get<scalar>(key);
-    if (!(v > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry " << key << " = " << v << " must be > 0"
-            << exit(FatalIOError);
-    }
-    return v;
-}
-
 
 // ************************************************************************* //

@@ -79,9 +79,6 @@ public:
 
         //- Draw one size [m]
         virtual scalar sample(Random& rnd) const = 0;
-
-        //- A positive entry of the dictionary; FatalIOError otherwise
-        static scalar readPositive(const dictionary& dict, const word& key);
 };
 
 

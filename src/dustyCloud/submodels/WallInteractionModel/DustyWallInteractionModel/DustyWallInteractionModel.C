@@ -23,9 +23,7 @@ Foam::DustyWallInteractionModel<CloudType>::DustyWallInteractionModel
     const word& type
 )
 :
-    dict_(dict),
-    owner_(owner),
-    coeffDict_(dict.subOrEmptyDict(type + "Coeffs"))
+    DustyCloudSubModel<CloudType>(owner, dict, "wallInteraction", type)
 {}
 
 
@@ -41,8 +39,8 @@ Foam::wallImpactResult Foam::DustyWallInteractionModel<CloudType>::impact
     wallImpactResult r;
     r.Uin = p.U();
     r.omegaIn = p.omega();
-    r.mass = owner_.mass(p);
-    r.Ein = owner_.kineticEnergy(p);
+    r.mass = this->owner_.mass(p);
+    r.Ein = this->owner_.kineticEnergy(p);
 
     r.nContacts = 0;
     r.keep = correct(p, nw, r.nContacts);
@@ -50,7 +48,7 @@ Foam::wallImpactResult Foam::DustyWallInteractionModel<CloudType>::impact
 
     r.Uout = r.keep ? p.U() : vector::zero;
     r.omegaOut = r.keep ? p.omega() : vector::zero;
-    r.Eout = r.keep ? owner_.kineticEnergy(p) : 0;
+    r.Eout = r.keep ? this->owner_.kineticEnergy(p) : 0;
     r.impulse = r.mass*(r.Uout - r.Uin);
     return r;
 }

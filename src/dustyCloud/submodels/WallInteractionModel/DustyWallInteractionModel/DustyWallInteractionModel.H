@@ -37,6 +37,7 @@ SourceFiles
 #ifndef DustyWallInteractionModel_H
 #define DustyWallInteractionModel_H
 
+#include "DustyCloudSubModel.H"
 #include "IOdictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -53,21 +54,9 @@ namespace Foam
 
 template<class CloudType>
 class DustyWallInteractionModel
+:
+    public DustyCloudSubModel<CloudType>
 {
-protected:
-
-    // Protected Data
-
-        //- The cloud's properties
-        const dictionary& dict_;
-
-        //- The cloud
-        CloudType& owner_;
-
-        //- The model's coefficients (<model>Coeffs, empty if absent)
-        const dictionary coeffDict_;
-
-
 public:
 
     //- Runtime type information
@@ -110,11 +99,6 @@ public:
 
 
     // Member Functions
-
-        const CloudType& owner() const { return owner_; }
-        CloudType& owner() { return owner_; }
-        const dictionary& dict() const { return dict_; }
-        const dictionary& coeffDict() const { return coeffDict_; }
 
         //- Apply to a parcel at the wall, nw the wall's outward normal
         //  (pointing out of the fluid); set nContacts to the number of

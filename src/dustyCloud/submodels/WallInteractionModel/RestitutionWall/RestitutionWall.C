@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "RestitutionWall.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -22,19 +23,9 @@ Foam::RestitutionWall<CloudType>::RestitutionWall
 )
 :
     DustyWallInteractionModel<CloudType>(dict, cloud, typeName),
-    e_(this->coeffDict().template get<scalar>("e")),
-    mu_(this->coeffDict().template get<scalar>("mu"))
-{
-    for (const scalar v : {e_, mu_})
-    {
-        if (v < 0 || v > 1)
-        {
-            FatalIOErrorInFunction(this->coeffDict())
-                << "restitution coefficients e = " << e_ << " and mu = " << mu_
-                << " must lie in [0, 1]" << exit(FatalIOError);
-        }
-    }
-}
+    e_(readChecked(this->coeffDict(), "e", allowedScalars::unit())),
+    mu_(readChecked(this->coeffDict(), "mu", allowedScalars::unit()))
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

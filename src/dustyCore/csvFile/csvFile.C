@@ -8,35 +8,19 @@
 License
     This file is part of dustyFoam, distributed under the GNU General Public
     License v3 or later, like the OpenFOAM it builds on.
-Description
-    Rows appended to a CSV file under the case's postProcessing/ (master
-    only): the header is written when the file is new, so a restarted run
-    continues the same file. The first time a run opens an existing file,
-    the rows after the run's start time (the column \c t) are dropped: they
-    are the tail of a killed run past its last written time, which the
-    restarted run writes again.
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef csvFile_H
-#define csvFile_H
-
-#include "OFstream.H"
+#include "csvFile.H"
 #include "OSspecific.H"
-#include "Time.H"
-#include "autoPtr.H"
 #include "HashSet.H"
-#include <fstream>
 #include "DynamicList.H"
 #include "stringOps.H"
+#include <fstream>
 
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-namespace Foam
-{
-
-//- Keep the header and the rows whose time column t is at most tEnd
-inline void truncateCsv(const fileName& file, const scalar tEnd)
+void Foam::truncateCsv(const fileName& file, const scalar tEnd)
 {
     DynamicList<string> lines;
     {
@@ -74,7 +58,7 @@ inline void truncateCsv(const fileName& file, const scalar tEnd)
     for (label i = 1; i < lines.size(); ++i)
     {
         const auto cols = stringOps::split<string>(lines[i], ',');
-        if (cols.size() > tCol && readScalar(cols[tCol].str()) <= tEnd + tol)
+        if (label(cols.size()) > tCol && readScalar(cols[tCol].str()) <= tEnd + tol)
         {
             os  << lines[i].c_str() << nl;
         }
@@ -82,10 +66,7 @@ inline void truncateCsv(const fileName& file, const scalar tEnd)
 }
 
 
-//- Open postProcessing/<name> of the run for appending (12 digits),
-//  writing the header line first if the file does not exist yet; the
-//  first call of a run drops the rows after its start time
-inline autoPtr<OFstream> appendCsv
+Foam::autoPtr<Foam::OFstream> Foam::appendCsv
 (
     const Time& runTime,
     const word& name,
@@ -122,10 +103,5 @@ inline autoPtr<OFstream> appendCsv
     return os;
 }
 
-} // End namespace Foam
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-#endif
 
 // ************************************************************************* //
