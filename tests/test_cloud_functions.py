@@ -27,6 +27,7 @@ import pytest
 
 from dustyfoam import particles as P
 from dustyfoam.foamrun import run
+from dustyfoam.dictedit import set_values
 
 CASE = "cylinderM3/particles"
 END = "0.0002"
@@ -34,8 +35,7 @@ RTOL = 2e-6
 
 
 def set_entries(case: Path, file: str, **entries: str) -> None:
-    pairs = [w for kv in entries.items() for w in kv]
-    run(["python", "-m", "dustyfoam", "set", ".", file, *pairs], cwd=case)
+    set_values(case, file, **entries)
 
 
 def solver(case: Path, *args: str) -> subprocess.CompletedProcess[str]:

@@ -37,13 +37,16 @@ SOLVER_OPTIONS = ["-cloud", "-newParameters", "-checkInputs", "-resume", "-no-pi
 READERS = (
     "get|getOrDefault|lookup|lookupOrDefault|readIfPresent|found|subDict|subOrEmptyDict"
     "|optionalSubDict|isDict|lookupEntry|lookupEntryPtr|findEntry|readEntry"
-    "|readChecked|readCheckedLabel|readPositive|readInRange|readCoeff"
+    "|readChecked|readCheckedOrDefault|readPositive|readCoeff"
+    "|getBaseProperty|getModelProperty"
 )
 # reader<Type>(["dict",] "name"
 CALL = re.compile(
     r"\b(?:" + READERS + r')\s*(?:<[^<>;]*>)?\s*\(\s*(?:[\w.()>-]+\s*,\s*)?"([A-Za-z]\w*)"',
     re.S,
 )
+# the state dictionary a cloud submodel keeps its properties in (its base name)
+BASE_NAME = re.compile(r'\bDustyCloudSubModel<CloudType>\s*\(\s*\w+\s*,\s*\w+\s*,\s*"([A-Za-z]\w*)"')
 OPTION = re.compile(r'\badd(?:Bool)?Option\s*\(\s*"([A-Za-z][\w-]*)"')
 SHELL_OPTION = re.compile(r'(?:^|\s|\|)(-[a-z][\w-]*)\s*[|)]|"(-[a-z][\w-]*)"', re.M)
 ROW = re.compile(r"^\|\s*`([^`]+)`\s*\|", re.M)
@@ -66,7 +69,8 @@ def cpp_sources() -> list[Path]:
 def keys_read_by_code() -> dict[str, set[str]]:
     keys: dict[str, set[str]] = {}
     for p in cpp_sources():
-        for m in CALL.finditer(strip_cpp_comments(p.read_text(encoding="utf-8"))):
+        text = strip_cpp_comments(p.read_text(encoding="utf-8"))
+        for m in [*CALL.finditer(text), *BASE_NAME.finditer(text)]:
             keys.setdefault(m.group(1), set()).add(str(p.relative_to(ROOT)))
     return keys
 

@@ -34,15 +34,14 @@ import pytest
 
 from dustyfoam import cooling as C
 from dustyfoam.foamrun import run
+from dustyfoam.dictedit import set_values
 
 CASE = "validation/homogeneousCooling"
 
 
 def set_entries(case: Path, **entries: str) -> None:
-    """Change caseParameters with the documented command (comments and digits kept)."""
-    if entries:
-        pairs = [word for item in entries.items() for word in item]
-        run(["python", "-m", "dustyfoam", "set", ".", "constant/caseParameters", *pairs], cwd=case)
+    """Change caseParameters as the documented command does (comments and digits kept)."""
+    set_values(case, "constant/caseParameters", **entries)
 
 
 def run_case(case: Path, parallel: bool = False, **entries: str) -> tuple[C.CoolingParameters, dict]:

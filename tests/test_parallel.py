@@ -47,6 +47,7 @@ import pytest
 
 from dustyfoam import particles as P
 from dustyfoam.foamrun import run
+from dustyfoam.dictedit import set_values
 
 CASE = "cylinderM3/particles"
 END = "0.0004"
@@ -55,8 +56,7 @@ PROPS = ("U", "omega", "orientationW", "orientationV", "halfAxes", "nParticle", 
 
 
 def set_entries(case: Path, file: str, **entries: str) -> None:
-    pairs = [w for kv in entries.items() for w in kv]
-    run(["python", "-m", "dustyfoam", "set", ".", file, *pairs], cwd=case)
+    set_values(case, file, **entries)
 
 
 def decompose_dict(case: Path, n: int, method: str, split: tuple[int, int, int]) -> None:

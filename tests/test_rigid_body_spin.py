@@ -34,6 +34,7 @@ from scipy.integrate import solve_ivp
 
 from dustyfoam import correlations as corr
 from dustyfoam.foamrun import run
+from dustyfoam.dictedit import set_values
 
 CASE = "validation/particleRelaxation"
 R_GAS = 287.0
@@ -147,8 +148,7 @@ def test_kernel_against_scipy_second_order(kernel: dict[str, Any], case: str) ->
 
 
 def _set(case: Path, dictionary: str, **entries: str) -> None:
-    pairs = [word for item in entries.items() for word in item]
-    run(["python", "-m", "dustyfoam", "set", ".", dictionary, *pairs], cwd=case)
+    set_values(case, dictionary, **entries)
 
 
 def _run_solver(case: Path) -> None:

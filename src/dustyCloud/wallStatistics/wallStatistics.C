@@ -160,6 +160,65 @@ void Foam::wallStatistics::readState(const dictionary& dict)
 }
 
 
+void Foam::wallStatistics::meanEnergyLoss
+(
+    const scalar* b,
+    scalar& mean,
+    scalar& se
+)
+{
+    const scalar w = b[W];
+    mean = b[WDE]/w;
+    const scalar nEff = sqr(w)/b[W2];
+    const scalar var = max(b[WDE2]/w - sqr(mean), 0);
+    se = nEff > 1 ? sqrt(var/(nEff - 1)) : 0;
+}
+
+
+Foam::scalar Foam::wallStatistics::maxRelativeError
+(
+    const scalar thetaMax,
+    label& worstBin
+) const
+{
+    scalar worst = 0;
+    worstBin = -1;
+    forAll(bins_.patches(), slot)
+    {
+        scalarList s(sums_[slot]);
+        Pstream::listCombineGather(s, plusEqOp<scalar>());
+        Pstream::listCombineScatter(s);
+
+        for (label bin = 0; bin < bins_.nBins(); ++bin)
+        {
+            if (bins_.thetaMax(bin) > thetaMax + SMALL)
+            {
+                break;
+            }
+            const scalar* b = &s[bin*NSUMS];
+            scalar err = GREAT;
+            if (b[W] > 0)
+            {
+                scalar mean, se;
+                meanEnergyLoss(b, mean, se);
+                // Fewer than two independent impacts: no error known yet
+                const scalar nEff = sqr(b[W])/b[W2];
+                err =
+                    nEff > 1 && mag(mean) > VSMALL
+                  ? se/mag(mean)
+                  : GREAT;
+            }
+            if (err > worst || worstBin < 0)
+            {
+                worst = err;
+                worstBin = bin;
+            }
+        }
+    }
+    return worst;
+}
+
+
 void Foam::wallStatistics::write(const Time& runTime) const
 {
     forAll(bins_.patches(), slot)
@@ -212,13 +271,10 @@ void Foam::wallStatistics::write(const Time& runTime) const
             scalar mean = 0, se = 0, alpha = 0, speed = 0, contacts = 0;
             if (w > 0)
             {
-                mean = b[WDE]/w;
+                meanEnergyLoss(b, mean, se);
                 alpha = b[WALPHA]/w;
                 speed = b[WSPEED]/w;
                 contacts = b[WCONTACTS]/w;
-                const scalar nEff = sqr(w)/b[W2];
-                const scalar var = max(b[WDE2]/w - sqr(mean), 0);
-                se = nEff > 1 ? sqrt(var/(nEff - 1)) : 0;
             }
             const scalar t0 = bins_.thetaMin(bin);
             const scalar t1 = bins_.thetaMax(bin);

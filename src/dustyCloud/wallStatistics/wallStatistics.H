@@ -111,6 +111,13 @@ private:
         List<scalarList> speedHist_;
 
 
+    // Private Member Functions
+
+        //- The mean of Delta E_p/E_p per particle of a bin's sums b (with
+        //  impacts) and its standard error
+        static void meanEnergyLoss(const scalar* b, scalar& mean, scalar& se);
+
+
 public:
 
     // Constructors
@@ -128,6 +135,14 @@ public:
     // Member Functions
 
         scalar referenceSpeed() const { return referenceSpeed_; }
+
+        const thetaBins& bins() const { return bins_; }
+
+        //- The largest relative standard error of the mean Delta E_p/E_p
+        //  over the bins of every patch up to thetaMax [deg] (their upper
+        //  edge), and that bin; GREAT while such a bin has fewer than two
+        //  impacts (collective)
+        scalar maxRelativeError(const scalar thetaMax, label& worstBin) const;
 
         //- Record one impact of a parcel at x: outward wall normal nw, the
         //  wall model's record r (per particle) and the parcel's weight w

@@ -55,6 +55,12 @@ void Foam::jsonObject::add(const word& key, const string& value)
 }
 
 
+void Foam::jsonObject::add(const word& key, const bool value)
+{
+    members_.append(quoted(key) + ": " + (value ? "true" : "false"));
+}
+
+
 void Foam::jsonObject::add
 (
     const word& key,

@@ -57,6 +57,7 @@ public:
         void add(const word& key, const scalar value);
         void add(const word& key, const label value);
         void add(const word& key, const string& value);
+        void add(const word& key, const bool value);
 
         //- {"name0": value0, ...}
         void add

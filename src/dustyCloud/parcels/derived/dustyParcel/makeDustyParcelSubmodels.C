@@ -30,6 +30,7 @@ Description
 #include "NonSphericalReboundWall.H"
 
 #include "WallStatistics.H"
+#include "TargetError.H"
 #include "ParticleSummary.H"
 #include "ParcelHistory.H"
 #include "ParticlePhaseFields.H"
@@ -66,6 +67,7 @@ namespace Foam
     makeCloudFunctionType(ParticlePhaseFields, CloudType);
     makeCloudFunctionType(Erosion, CloudType);
     makeCloudFunctionType(WallFaceStatistics, CloudType);
+    makeCloudFunctionType(TargetError, CloudType);
 
     makeDustyCollisionModel(CloudType);
     makeDustyCollisionModelType(NoDustyCollision, CloudType);

@@ -88,6 +88,9 @@ public:
 
     // Member Functions
 
+        //- The statistics (for the targetError function)
+        const wallStatistics& statistics() const { return stats_; }
+
         virtual bool hasState() const { return true; }
 
         virtual void wallImpact

@@ -71,6 +71,7 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     size_(sizeDistribution::New(this->coeffDict().subDict("sizeDistribution"))),
     shapes_(this->coeffDict().subDict("shapes")),
     injected_(false),
+    realisation_(0),
     locateTime_(0),
     nParticle_(0)
 {
@@ -105,6 +106,8 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
 
     injected_ =
         this->template getBaseProperty<bool>("injected", false);
+    realisation_ = this->template getBaseProperty<label>("realisation", 0);
+    this->getBaseProperty("SOI", SOI_);
 }
 
 
@@ -154,7 +157,7 @@ void Foam::CloudBlockInjection<CloudType>::drawCandidate
     // The global bounds: a candidate is the same on every rank
     const boundBox& bb = globalBounds_;
 
-    Random rnd(streamSeed(seed_, i));
+    Random rnd(streamSeed(seed_, i, realisation_));
     x = point
     (
         origin_.x() + length_*rnd.sample01<scalar>(),
@@ -276,7 +279,7 @@ void Foam::CloudBlockInjection<CloudType>::addCandidate
     // The parcel's identity is its candidate: the same on any number of
     // ranks (parcel histories, comparisons of decompositions)
     p->origProc() = 0;
-    p->origId() = i;
+    p->origId() = realisation_*nParcels_ + i;
 
     cloud.addParcel(p);
 }
@@ -352,6 +355,20 @@ void Foam::CloudBlockInjection<CloudType>::inject()
     // The candidates and the search are not needed any more
     search_.clear();
     positions_.clear();
+}
+
+
+template<class CloudType>
+bool Foam::CloudBlockInjection<CloudType>::newRealisation()
+{
+    ++realisation_;
+    SOI_ = this->owner().mesh().time().value();
+    injected_ = false;
+    positions_.clear();
+    this->setBaseProperty("realisation", realisation_);
+    this->setBaseProperty("SOI", SOI_);
+    this->setBaseProperty("injected", false);
+    return true;
 }
 
 

@@ -104,6 +104,11 @@ protected:
         //- Injected already (from the cloud's state at a restart)
         bool injected_;
 
+        //- The realisation (0: the first; see newRealisation): candidate i
+        //  of realisation k draws from stream (seed, i, k) and is parcel
+        //  k nParcels + i
+        label realisation_;
+
         //- Time taken to locate the parcels [s]
         scalar locateTime_;
 
@@ -170,6 +175,9 @@ public:
     virtual void inject();
 
     virtual bool finished() const { return injected_; }
+
+    //- A further realisation from now (streams (seed, i, k + 1))
+    virtual bool newRealisation();
 
     //- Draw the candidates and check their sizes
     virtual void check() { generate(); }

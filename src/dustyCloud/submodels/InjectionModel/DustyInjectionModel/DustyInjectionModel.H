@@ -105,6 +105,14 @@ public:
         virtual void check()
         {}
 
+        //- Start a further independent realisation of the injection from
+        //  now: the same scenario with new random streams (the targetError
+        //  cloud function asks for them); false if the model cannot
+        virtual bool newRealisation()
+        {
+            return false;
+        }
+
         //- Put the model's restart state into the cloud's state dictionary
         //  (called before the cloud writes it)
         virtual void write() const

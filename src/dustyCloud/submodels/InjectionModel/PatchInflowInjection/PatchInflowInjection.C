@@ -371,4 +371,16 @@ void Foam::PatchInflowInjection<CloudType>::write() const
 }
 
 
+template<class CloudType>
+bool Foam::PatchInflowInjection<CloudType>::newRealisation()
+{
+    CloudBlockInjection<CloudType>::newRealisation();
+    generated_ = false;
+    pending_.clear();
+    done_.reset();
+    this->setBaseProperty("doneRuns", labelList());
+    return true;
+}
+
+
 // ************************************************************************* //

@@ -131,6 +131,9 @@ public:
 
     //- Record which candidates are in (run-length) in the cloud's state
     virtual void write() const;
+
+    //- A further realisation from now: generated and ordered afresh
+    virtual bool newRealisation();
 };
 
 

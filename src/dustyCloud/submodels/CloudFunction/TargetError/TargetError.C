@@ -1,0 +1,211 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dustyFoam: dusty-gas flow over bodies
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of dustyFoam, distributed under the GNU General Public
+    License v3 or later, like the OpenFOAM it builds on.
+
+\*---------------------------------------------------------------------------*/
+
+#include "TargetError.H"
+#include "WallStatistics.H"
+#include "checkedRead.H"
+#include "jsonObject.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::TargetError<CloudType>::TargetError
+(
+    const dictionary& dict,
+    CloudType& owner,
+    const word& name
+)
+:
+    CloudFunction<CloudType>(dict, owner, name),
+    statisticsName_(dict.getOrDefault<word>("statistics", "wallStatistics")),
+    thetaMax_(readChecked(dict, "thetaMax", allowedScalars(0, 180, true))),
+    relative_(readChecked(dict, "relative", allowedScalars::open(0, 1))),
+    maxRealisations_
+    (
+        readCheckedOrDefault
+        (
+            dict, "maxRealisations", 100, allowedLabels::above(1, true)
+        )
+    ),
+    realisations_(0),
+    error_(GREAT),
+    reached_(false),
+    capped_(false),
+    synced_(false)
+{
+    const word quantity(dict.get<word>("quantity"));
+    if (quantity != "mean_dE_over_E")
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry quantity " << quantity << " unknown; allowed:"
+            << " mean_dE_over_E (the wall statistics' mean Delta E_p/E_p"
+            << " per theta bin)" << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::wallStatistics&
+Foam::TargetError<CloudType>::statistics() const
+{
+    wordList names;
+    for (const CloudFunction<CloudType>& f : this->owner().functions())
+    {
+        if (f.name() == statisticsName_)
+        {
+            const auto* ws = dynamic_cast<const WallStatistics<CloudType>*>(&f);
+            if (ws)
+            {
+                return ws->statistics();
+            }
+        }
+        if (isA<WallStatistics<CloudType>>(f))
+        {
+            names.append(f.name());
+        }
+    }
+    FatalIOErrorInFunction(this->dict())
+        << "entry statistics " << statisticsName_ << ": no wallStatistics"
+        << " function of that name in cloudFunctions; the cloud has "
+        << names << exit(FatalIOError);
+    return dynamic_cast<const WallStatistics<CloudType>&>(*this).statistics();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::TargetError<CloudType>::postEvolve()
+{
+    const wallStatistics& stats = statistics();
+    if (!synced_)
+    {
+        // After a restart on other ranks only the master read the state
+        Pstream::scatter(realisations_);
+        Pstream::scatter(error_);
+        Pstream::scatter(reached_);
+        Pstream::scatter(capped_);
+        synced_ = true;
+    }
+    if (reached_ || capped_ || !this->owner().finished())
+    {
+        return;
+    }
+
+    ++realisations_;
+    label bin = -1;
+    error_ = stats.maxRelativeError(thetaMax_, bin);
+
+    Info<< this->name() << ": realisation " << realisations_
+        << " done, largest relative standard error of mean_dE_over_E up to"
+        << " theta " << thetaMax_ << " deg: ";
+    if (error_ < GREAT)
+    {
+        Info<< error_;
+    }
+    else
+    {
+        Info<< "unknown (fewer than two impacts)";
+    }
+    if (bin >= 0)
+    {
+        Info<< " (bin " << stats.bins().thetaMin(bin) << "-"
+            << stats.bins().thetaMax(bin) << " deg)";
+    }
+    Info<< ", target " << relative_ << endl;
+
+    if (error_ <= relative_)
+    {
+        reached_ = true;
+        Info<< this->name() << ": target reached after " << realisations_
+            << " realisations" << endl;
+    }
+    else if (realisations_ >= maxRealisations_)
+    {
+        capped_ = true;
+        WarningInFunction
+            << this->name() << ": target " << relative_ << " NOT reached:"
+            << " maxRealisations " << maxRealisations_ << " done, error "
+            << error_ << endl;
+    }
+    else if (!this->owner().injection().newRealisation())
+    {
+        FatalIOErrorInFunction(this->dict())
+            << "the injection model "
+            << this->owner().injection().modelType()
+            << " cannot start further realisations (cloudBlock and"
+            << " patchInflow can)" << exit(FatalIOError);
+    }
+}
+
+
+template<class CloudType>
+void Foam::TargetError<CloudType>::write()
+{
+    const Time& runTime = this->owner().mesh().time();
+    const bool atEnd =
+        runTime.value() + 0.5*runTime.deltaTValue() > runTime.endTime().value();
+    if (atEnd && !reached_ && !capped_)
+    {
+        WarningInFunction
+            << this->name() << ": target " << relative_ << " NOT reached"
+            << " by endTime " << runTime.endTime().value() << " ("
+            << realisations_ << " realisations done, error "
+            << error_ << ")" << endl;
+    }
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    jsonObject json;
+    json.add("quantity", string("mean_dE_over_E"));
+    json.add("theta_max_deg", thetaMax_);
+    json.add("target_relative_error", relative_);
+    json.add("relative_error", error_ < GREAT ? error_ : -1);
+    json.add("realisations", realisations_);
+    json.add("max_realisations", maxRealisations_);
+    json.add("reached", reached_);
+    json.add("capped", capped_);
+    json.add("time", runTime.value());
+    json.write(this->localPath() + ".json");
+}
+
+
+template<class CloudType>
+void Foam::TargetError<CloudType>::writeState
+(
+    dictionary& dict,
+    const bool total
+) const
+{
+    dict.add("realisations", realisations_);
+    dict.add("error", error_);
+    dict.add("reached", reached_);
+    dict.add("capped", capped_);
+}
+
+
+template<class CloudType>
+void Foam::TargetError<CloudType>::readState(const dictionary& dict)
+{
+    realisations_ = dict.get<label>("realisations");
+    error_ = dict.get<scalar>("error");
+    reached_ = dict.get<bool>("reached");
+    capped_ = dict.get<bool>("capped");
+}
+
+
+// ************************************************************************* //
