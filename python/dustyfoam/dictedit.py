@@ -376,6 +376,12 @@ def set_entries(case: Path, name: str, pairs: list[tuple[str, str]], write: bool
     return Edit(path, before, text, changes)
 
 
+def set_values(case: Path, name: str, **entries: str) -> Edit:
+    """``set_entries`` with the entries as keywords (``nParcels="400"``); entries of
+    sub-dictionaries by ``**{"rebound/A": "0.03"}``."""
+    return set_entries(case, name, list(entries.items()))
+
+
 def _include_hint(text: str) -> str:
     """Where an unknown entry may live instead: the files this one #includes."""
     files = re.findall(r'#include(?:IfPresent)?\s+"([^"]+)"', text)
