@@ -48,7 +48,10 @@ Foam::wallStatistics::wallStatistics
     ),
     nSpeedBins_
     (
-        readCheckedOrDefault(dict, "speedBins", 60, allowedLabels::above(1, true))
+        readCheckedOrDefault
+        (
+            dict, "speedBins", 60, allowedLabels::above(1, true)
+        )
     )
 {
 

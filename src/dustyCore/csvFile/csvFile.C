@@ -58,7 +58,11 @@ void Foam::truncateCsv(const fileName& file, const scalar tEnd)
     for (label i = 1; i < lines.size(); ++i)
     {
         const auto cols = stringOps::split<string>(lines[i], ',');
-        if (label(cols.size()) > tCol && readScalar(cols[tCol].str()) <= tEnd + tol)
+        if
+        (
+            label(cols.size()) > tCol
+         && readScalar(cols[tCol].str()) <= tEnd + tol
+        )
         {
             os  << lines[i].c_str() << nl;
         }

@@ -81,7 +81,10 @@ Foam::reboundSampler::reboundSampler(const dictionary& dict)
     alpha1_(dict.get<scalarList>("alpha1")),
     nTrials_(readChecked(dict, "nTrials", allowedLabels::above(1, true))),
     seed_(dict.getOrDefault<label>("seed", 1)),
-    rho_(readCheckedOrDefault(dict, "density", 2650, allowedScalars::positive())),
+    rho_
+    (
+        readCheckedOrDefault(dict, "density", 2650, allowedScalars::positive())
+    ),
     blockSize_
     (
         readCheckedOrDefault

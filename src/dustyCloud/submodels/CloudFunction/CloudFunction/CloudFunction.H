@@ -19,11 +19,15 @@ Description
     after each time step (postEvolve), at every wall impact with the wall
     model's record of it (wallImpact, see wallImpactResult), and at write
     times (write). A function with running sums keeps them in the cloud's
-    state (writeState, readState), so a restart continues them exactly, on
-    any number of ranks.
+    state (writeState, readState: the totals over all ranks and each rank's
+    own share), so a restart continues them exactly, on any number of
+    ranks. A named DustyCloudSubModel (subModelBase): dict() and
+    coeffDict() are the function's sub-dictionary, localPath() its output
+    folder.
 
     None is mandatory. Functions: wallStatistics, wallFaceStatistics,
-    erosion, particleSummary, parcelHistory, particlePhaseFields.
+    erosion, particleSummary, parcelHistory, particlePhaseFields,
+    targetError.
 
 Usage
     In the cloud's properties, one sub-dictionary per function, its name

@@ -44,8 +44,14 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     DustyInjectionModel<CloudType>(dict, cloud, type),
     SOI_(this->coeffDict().template getOrDefault<scalar>("SOI", 0)),
     origin_(this->coeffDict().template get<vector>("origin")),
-    length_(readChecked(this->coeffDict(), "length", allowedScalars::positive())),
-    width_(readChecked(this->coeffDict(), "width", allowedScalars::positive())),
+    length_
+    (
+        readChecked(this->coeffDict(), "length", allowedScalars::positive())
+    ),
+    width_
+    (
+        readChecked(this->coeffDict(), "width", allowedScalars::positive())
+    ),
     volumeFraction_
     (
         readChecked
@@ -55,9 +61,15 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     ),
     nParcels_
     (
-        readChecked(this->coeffDict(), "nParcels", allowedLabels::above(1, true))
+        readChecked
+        (
+            this->coeffDict(), "nParcels", allowedLabels::above(1, true)
+        )
     ),
-    density_(readChecked(this->coeffDict(), "density", allowedScalars::positive())),
+    density_
+    (
+        readChecked(this->coeffDict(), "density", allowedScalars::positive())
+    ),
     gasVelocity_(true),
     U0_(Zero),
     omega0_(this->coeffDict().template getOrDefault<vector>("omega", Zero)),

@@ -208,7 +208,10 @@ Foam::MaxwellianBoxInjection<CloudType>::MaxwellianBoxInjection
             allowedScalars(0, 1, false, true)
         )
     ),
-    density_(readChecked(this->coeffDict(), "density", allowedScalars::positive())),
+    density_
+    (
+        readChecked(this->coeffDict(), "density", allowedScalars::positive())
+    ),
     d_(readChecked(this->coeffDict(), "d", allowedScalars::positive())),
     U0_(this->coeffDict().template getOrDefault<vector>("U", Zero)),
     Ttr_(readChecked(this->coeffDict(), "Ttr", allowedScalars::positive())),
