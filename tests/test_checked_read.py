@@ -42,21 +42,21 @@ def case(case_copy) -> Path:  # type: ignore[no-untyped-def]
 
 REFUSED = [
     # entry, value, the texts the message must hold
-    ("speed", "-100", ["entry 'speed' = -100", "out of range (0, inf)", "(need speed > 0)"]),
+    ("speed", "-100", ["entry 'speed' = -100", "out of range (0, inf)", "allowed speed > 0"]),
     ("speed", "0", ["entry 'speed' = 0", "(0, inf)"]),  # on the open end
-    ("nTrials", "0", ["entry 'nTrials' = 0", "out of range [1, inf)", "(need nTrials >= 1)"]),
-    ("alpha1", "(30 95)", ["entry 'alpha1' = 95", "out of range (0, 90]", "(need 0 < alpha1 <= 90)"]),
+    ("nTrials", "0", ["entry 'nTrials' = 0", "out of range [1, inf)", "allowed nTrials >= 1"]),
+    ("alpha1", "(30 95)", ["entry 'alpha1' = 95", "out of range (0, 90]", "allowed 0 < alpha1 <= 90"]),
     ("alpha1", "(0)", ["entry 'alpha1' = 0", "(0, 90]"]),
-    ("density", "-2650", ["entry 'density' = -2650", "(need density > 0)"]),
+    ("density", "-2650", ["entry 'density' = -2650", "allowed density > 0"]),
     ("population/ratioMin", "0", ["entry 'ratioMin' = 0", "out of range (0, 1]"]),
     ("population/ratioMax", "0.5", ["entry 'ratioMax' = 0.5", "out of range (0.5, 1]"]),
     ("population/fractions/prism", "-1", ["entry 'prism' = -1", "out of range [0, inf)",
-                                          "(need prism >= 0)"]),
-    ("rebound/an", "1.5", ["entry 'an' = 1.5", "out of range [0, 1]", "(need 0 <= an <= 1)"]),
+                                          "allowed prism >= 0"]),
+    ("rebound/an", "1.5", ["entry 'an' = 1.5", "out of range [0, 1]", "allowed 0 <= an <= 1"]),
     ("rebound/n", "-11", ["entry 'n' = -11", "out of range [-10, 10]"]),
     ("rebound/tolerance", "1", ["entry 'tolerance' = 1", "out of range (0, 0.001]"]),
     ("rebound/maxContacts", "0", ["entry 'maxContacts' = 0", "out of range [1, inf)"]),
-    ("rebound/A", "-0.1", ["entry 'A' = -0.1", "(need A > 0)"]),
+    ("rebound/A", "-0.1", ["entry 'A' = -0.1", "allowed A > 0"]),
 ]
 
 

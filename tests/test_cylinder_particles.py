@@ -177,4 +177,4 @@ def test_restitution_out_of_range(cylinder: Path) -> None:
     proc = subprocess.run(["./Allrun"], cwd=cylinder, capture_output=True, text=True)
     assert proc.returncode != 0
     log = (cylinder / "log.dustyParcelFoam").read_text()
-    assert "restitution coefficients e = 1.5" in log and "[0, 1]" in log
+    assert "entry 'e' = 1.5" in log and "[0, 1]" in log

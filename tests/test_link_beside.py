@@ -29,5 +29,5 @@ def test_three_libraries_in_one_executable() -> None:
     assert tables["dustyCloud DustyWallInteractionModel"] == {
         "nonSphericalRebound", "none", "restitution", "specular", "sphereRebound", "stick"}
     assert tables["dustyCloud CloudFunction"] == {
-        "erosion", "parcelHistory", "particlePhaseFields", "particleSummary", "wallFaceStatistics",
-        "wallStatistics"}
+        "erosion", "parcelHistory", "particlePhaseFields", "particleSummary", "targetError",
+        "wallFaceStatistics", "wallStatistics"}

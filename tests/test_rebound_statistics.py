@@ -11,6 +11,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -219,3 +220,37 @@ def test_statistics_agree_with_the_kernel_before_the_speedup(case: Path) -> None
     failures, worst = rebound.compare_statistics(REFERENCE_BEFORE_SPEEDUP, rebound.run_statistics(_out(case)))
     assert not failures, "\n".join(failures)
     assert worst["z"] > 0.1 and worst["p"] < 0.9  # a real comparison (not identical data)
+
+
+def _summary_errors(case: Path) -> float:
+    """The largest relative standard error of mean V and mean v in summary.csv."""
+    with open(_out(case) / "summary.csv") as f:
+        rows = list(csv.DictReader(f))
+    return max(max(float(r["se_V"]) / abs(float(r["mean_V"])),
+                   float(r["se_v"]) / abs(float(r["mean_v"]))) for r in rows)
+
+
+def test_target_error_continues_the_streams(case: Path, case_copy, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """-targetError doubles the trials until the error is reached; the result is exactly
+    that of one run of the final number of trials (the streams are continued), and the
+    error it reports is the one in summary.csv."""
+    _set(case, "population/fractions", "{ sphere 1; prism 1; }")
+    _run(case, "-targetError", "0.003")
+    report = json.loads((_out(case) / "targetError.json").read_text())
+    n = report["trials_per_angle_and_shape"]
+    assert report["reached"] and report["relative_error"] <= 0.003
+    assert n > N_TRIALS  # it had to double at least once
+    assert _summary_errors(case) == pytest.approx(report["relative_error"], rel=1e-5)
+
+    fixed = tmp_path / "fixed"
+    shutil.copytree(case, fixed)
+    shutil.rmtree(fixed / "postProcessing")
+    _run(fixed, "-nTrials", str(n))
+    assert (_out(fixed) / "summary.csv").read_text() == (_out(case) / "summary.csv").read_text()
+
+
+def test_target_error_cap_is_said(case: Path) -> None:
+    proc = _run(case, "-targetError", "1e-6", "-maxTrials", "6000")
+    report = json.loads((_out(case) / "targetError.json").read_text())
+    assert not report["reached"] and report["trials_per_angle_and_shape"] == 6000
+    assert "NOT reached" in proc.stdout + proc.stderr

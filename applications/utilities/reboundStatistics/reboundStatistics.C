@@ -34,6 +34,11 @@ Usage
         Override nTrials
       - \par -seed \<N\>
         Override seed
+      - \par -targetError \<E\>
+        Double nTrials until the largest relative standard error of the
+        mean V and v over every angle and row is at most E (the streams
+        continued: the result is that of one run of the final nTrials);
+        written to targetError.json. -maxTrials \<N\> caps it (64 nTrials)
       - \par -single
         One rebound: -shape, -halfAxes, -cut, -orientation '(w (x y z))',
         -U, -omega, -normal (world frame, defaults U (0 -100 0), omega 0,
@@ -54,9 +59,6 @@ Usage
 #include "IFstream.H"
 #include "OSspecific.H"
 #include "reboundSampler.H"
-
-#include <iomanip>
-#include <sstream>
 
 using namespace Foam;
 
@@ -83,25 +85,7 @@ static void runSingle(const argList& args, const dictionary& dict)
     const NonSphericalRebound model(dict.subOrEmptyDict("rebound"));
     const reboundResult r = model.rebound(shape, rho, U, omega, q, n);
 
-    std::ostringstream os;
-    os << std::setprecision(17);
-    auto vec = [&os](const vector& x)
-    {
-        os << '[' << x.x() << ", " << x.y() << ", " << x.z() << ']';
-    };
-    os << "{\"shape\": \"" << shape.typeName() << "\", \"U\": ";
-    vec(U);
-    os << ", \"omega\": ";
-    vec(omega);
-    os << ", \"orientation\": [" << q.w() << ", " << q.v().x() << ", "
-       << q.v().y() << ", " << q.v().z() << "]"
-       << ", \"contacts\": " << r.nContacts
-       << ", \"converged\": " << (r.converged ? "true" : "false")
-       << ", \"separated\": " << (r.separated ? "true" : "false")
-       << ", \"kineticEnergyBefore\": " << r.kineticEnergyBefore
-       << ", \"kineticEnergyAfter\": " << r.kineticEnergyAfter
-       << ", \"duration\": " << r.duration << "}";
-    std::cout << os.str() << std::endl;
+    std::cout << reboundSampler::json(shape, U, omega, q, r) << std::endl;
 }
 
 
@@ -116,6 +100,8 @@ int main(int argc, char *argv[])
     argList::addOption("threads", "N", "worker threads (0: all cores)");
     argList::addOption("nTrials", "N", "override nTrials");
     argList::addOption("seed", "N", "override seed");
+    argList::addOption("targetError", "E", "double nTrials up to E (mean V, v)");
+    argList::addOption("maxTrials", "N", "-targetError: cap (64 nTrials)");
     argList::addBoolOption("single", "one rebound, printed as JSON");
     argList::addOption("shape", "name", "-single: shape type");
     argList::addOption("halfAxes", "vector", "-single: (a b c) [m]");
@@ -178,7 +164,14 @@ int main(int argc, char *argv[])
         << sampler.blockSize() << nl;
     sampler.writeEntries(Info);
 
-    const label nUsed = sampler.run(nThreads);
+    const label nUsed =
+        args.found("targetError")
+      ? sampler.runToError
+        (
+            nThreads, args.get<scalar>("targetError"),
+            args.getOrDefault<label>("maxTrials", 64*sampler.nTrials())
+        )
+      : sampler.run(nThreads);
 
     Info<< nl << "Rebounds: " << sampler.nRebounds() << " in "
         << sampler.seconds() << " s = "

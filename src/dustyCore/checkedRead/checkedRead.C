@@ -168,7 +168,7 @@ void Foam::checkInRange
         FatalIOErrorInFunction(dict)
             << "entry '" << key << "' = " << v << " in " << dict.name()
             << " out of range " << allowed.text().c_str()
-            << " (need " << allowed.condition(key).c_str() << ")" << nl
+            << ": allowed " << allowed.condition(key).c_str() << nl
             << exit(FatalIOError);
     }
 }

@@ -22,7 +22,7 @@ Description
 
     \verbatim
         entry 'e' = -0.1 in ".../constant/cloudProperties/restitutionCoeffs"
-        out of range [0, 1] (need 0 <= e <= 1)
+        out of range [0, 1]: allowed 0 <= e <= 1
     \endverbatim
 
     checkInRange checks a value already read or derived from entries;

@@ -103,7 +103,9 @@ Foam::reboundSampler::reboundSampler(const dictionary& dict)
     nVelocityBins_(label(std::ceil(2*ratioRange/binWidth_))),
     sums_(),
     histograms_(),
-    seconds_(0)
+    seconds_(0),
+    targetError_(-1),
+    reachedError_(-1)
 {
     check(dict);
 }
@@ -196,7 +198,7 @@ void Foam::reboundSampler::sampleBlock
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::reboundSampler::run(label nThreads)
+Foam::label Foam::reboundSampler::run(label nThreads, const label firstBlock)
 {
     if (nThreads <= 0)
     {
@@ -204,10 +206,12 @@ Foam::label Foam::reboundSampler::run(label nThreads)
     }
 
     const label nRuns = nAngles()*nShapes();
+    const label nPer = nBlocksPerRun() - firstBlock;
+    const label nWork = nRuns*nPer;
     const histograms empty(nContactBins_, nVelocityBins_);
 
     // Sums per block; histograms per thread and run
-    std::vector<sums> blockSums(nBlocks());
+    std::vector<sums> blockSums(nWork);
     std::vector<std::vector<histograms>> threadHists
     (
         nThreads, std::vector<histograms>(nRuns, empty)
@@ -216,13 +220,14 @@ Foam::label Foam::reboundSampler::run(label nThreads)
 
     auto worker = [&](const label threadI)
     {
-        for (label blockI = nextBlock++; blockI < nBlocks(); blockI = nextBlock++)
+        for (label k = nextBlock++; k < nWork; k = nextBlock++)
         {
+            const label runI = k/nPer;
             sampleBlock
             (
-                blockI,
-                blockSums[blockI],
-                threadHists[threadI][blockI/nBlocksPerRun()]
+                runI*nBlocksPerRun() + firstBlock + k % nPer,
+                blockSums[k],
+                threadHists[threadI][runI]
             );
         }
     };
@@ -239,13 +244,21 @@ Foam::label Foam::reboundSampler::run(label nThreads)
             t.join();
         }
     }
-    seconds_ = std::chrono::duration<scalar>
-    (
-        std::chrono::steady_clock::now() - start
-    ).count();
+    seconds_ =
+        (firstBlock > 0 ? seconds_ : 0)
+      + std::chrono::duration<scalar>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count();
 
-    // Reduce: histograms over threads, sums in block order
-    histograms_.assign(nRuns, empty);
+    // Reduce: histograms over threads, sums in block order (a continued
+    // run adds its blocks after the earlier ones: the sums are those of
+    // one run of all the blocks, to the bit)
+    if (firstBlock == 0)
+    {
+        histograms_.assign(nRuns, empty);
+        sums_.assign(nRuns, sums());
+    }
     for (const std::vector<histograms>& th : threadHists)
     {
         for (label runI = 0; runI < nRuns; ++runI)
@@ -253,13 +266,70 @@ Foam::label Foam::reboundSampler::run(label nThreads)
             histograms_[runI] += th[runI];
         }
     }
-    sums_.assign(nRuns, sums());
-    for (label blockI = 0; blockI < nBlocks(); ++blockI)
+    for (label k = 0; k < nWork; ++k)
     {
-        sums_[blockI/nBlocksPerRun()] += blockSums[blockI];
+        sums_[k/nPer] += blockSums[k];
     }
 
     return nThreads;
+}
+
+
+Foam::scalar Foam::reboundSampler::maxRelativeError() const
+{
+    auto relative = [](const scalar mean, const scalar var)
+    {
+        return
+            mag(mean) > VSMALL
+          ? sqrt(max(var, scalar(0)))/mag(mean)
+          : (var > 0 ? GREAT : 0);
+    };
+    scalar worst = 0;
+    for (label angleI = 0; angleI < nAngles(); ++angleI)
+    {
+        for (label row = 0; row < nRows(); ++row)
+        {
+            const rowStatistics m(statistics(angleI, row));
+            worst = max(worst, relative(m.meanV, m.varV));
+            worst = max(worst, relative(m.meanv, m.varv));
+        }
+    }
+    return worst;
+}
+
+
+Foam::label Foam::reboundSampler::runToError
+(
+    label nThreads,
+    const scalar target,
+    const label maxTrials
+)
+{
+    targetError_ = target;
+    nTrials_ = nBlocksPerRun()*blockSize_;
+    label firstBlock = 0;
+    for (;;)
+    {
+        nThreads = run(nThreads, firstBlock);
+        reachedError_ = maxRelativeError();
+        Info<< "reboundStatistics: " << nTrials_ << " trials per angle and"
+            << " shape: largest relative standard error of mean V, v "
+            << reachedError_ << " (target " << target << ")" << endl;
+        if (reachedError_ <= target)
+        {
+            return nThreads;
+        }
+        if (2*nTrials_ > maxTrials)
+        {
+            WarningInFunction
+                << "target error " << target << " NOT reached: maxTrials "
+                << maxTrials << " would be exceeded; error " << reachedError_
+                << " with " << nTrials_ << " trials" << endl;
+            return nThreads;
+        }
+        firstBlock = nBlocksPerRun();
+        nTrials_ *= 2;
+    }
 }
 
 

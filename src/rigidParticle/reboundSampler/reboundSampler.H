@@ -89,6 +89,7 @@ SourceFiles
 #include "fileName.H"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -177,8 +178,12 @@ private:
         std::vector<sums> sums_;
         std::vector<histograms> histograms_;
 
-        //- Wall time of the last run() [s]
+        //- Wall time of the sampling [s]
         scalar seconds_;
+
+        //- runToError's target and the error reached (-1: not run so)
+        scalar targetError_;
+        scalar reachedError_;
 
 
     // Private Member Functions
@@ -246,7 +251,7 @@ public:
                 return scalar(nAngles())*nShapes()*nTrials_;
             }
 
-            //- Wall time of the last run [s]
+            //- Wall time of the sampling [s]
             scalar seconds() const { return seconds_; }
 
 
@@ -254,8 +259,26 @@ public:
 
             //- All the trials on nThreads worker threads (<= 0: all
             //  hardware threads); the tallies do not depend on nThreads.
-            //  Returns the number of threads used
-            label run(label nThreads);
+            //  From firstBlock > 0: the blocks of every (angle, shape) from
+            //  there on, added to the tallies of the earlier ones (the
+            //  same tallies as one run of all). Returns the threads used
+            label run(label nThreads, const label firstBlock = 0);
+
+            //- Run until the largest relative standard error of the mean
+            //  rebound speed ratio V and of the mean normal ratio v, over
+            //  every angle and row, is at most target: nTrials rounded up
+            //  to whole blocks, then doubled (the streams continued) until
+            //  the target or maxTrials, which is said in a warning.
+            //  Returns the threads used
+            label runToError
+            (
+                label nThreads,
+                const scalar target,
+                const label maxTrials
+            );
+
+            //- That largest relative standard error of the tallies
+            scalar maxRelativeError() const;
 
             //- Tallies of an (angle, shape)
             const sums& runSums(const label angleI, const label shapeI) const
@@ -286,6 +309,17 @@ public:
 
 
         // Write
+
+            //- One rebound's result as a one-line JSON object (the
+            //  utility's -single)
+            static std::string json
+            (
+                const particleShape& shape,
+                const vector& U,
+                const vector& omega,
+                const quaternion& q,
+                const reboundResult& r
+            );
 
             //- Write the coefficients as dictionary entries (to Info)
             void writeEntries(Ostream& os) const;

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "reboundSampler.H"
+#include "jsonObject.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
 
@@ -152,6 +153,37 @@ void Foam::reboundSampler::writeEntries(Ostream& os) const
 }
 
 
+std::string Foam::reboundSampler::json
+(
+    const particleShape& shape,
+    const vector& U,
+    const vector& omega,
+    const quaternion& q,
+    const reboundResult& r
+)
+{
+    std::ostringstream os;
+    os << std::setprecision(17);
+    auto vec = [&os](const vector& x)
+    {
+        os << '[' << x.x() << ", " << x.y() << ", " << x.z() << ']';
+    };
+    os << "{\"shape\": \"" << shape.typeName() << "\", \"U\": ";
+    vec(U);
+    os << ", \"omega\": ";
+    vec(omega);
+    os << ", \"orientation\": [" << q.w() << ", " << q.v().x() << ", "
+       << q.v().y() << ", " << q.v().z() << "]"
+       << ", \"contacts\": " << r.nContacts
+       << ", \"converged\": " << (r.converged ? "true" : "false")
+       << ", \"separated\": " << (r.separated ? "true" : "false")
+       << ", \"kineticEnergyBefore\": " << r.kineticEnergyBefore
+       << ", \"kineticEnergyAfter\": " << r.kineticEnergyAfter
+       << ", \"duration\": " << r.duration << "}";
+    return os.str();
+}
+
+
 void Foam::reboundSampler::write
 (
     const fileName& outDir,
@@ -159,6 +191,16 @@ void Foam::reboundSampler::write
 ) const
 {
     mkDir(outDir);
+
+    if (targetError_ > 0)
+    {
+        jsonObject json;
+        json.add("target_relative_error", targetError_);
+        json.add("relative_error", reachedError_);
+        json.add("trials_per_angle_and_shape", nTrials_);
+        json.add("reached", reachedError_ <= targetError_);
+        json.write(outDir/"targetError.json");
+    }
 
     std::ofstream summary((outDir/"summary.csv").c_str());
     summary
