@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "solutionChange.H"
+#include "checkedRead.H"
 #include "volFields.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -145,24 +146,6 @@ bool Foam::functionObjects::solutionChange::steadyMonitor
 }
 
 
-Foam::scalar Foam::functionObjects::solutionChange::readPositive
-(
-    const dictionary& dict,
-    const word& key
-)
-{
-    const scalar value = dict.get<scalar>(key);
-    if (!(value > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "solutionChange: entry '" << key << "' = " << value
-            << " in " << dict.name() << " must be positive (range (0, inf))"
-            << nl << exit(FatalIOError);
-    }
-    return value;
-}
-
-
 void Foam::functionObjects::solutionChange::writeFileHeader(Ostream& os)
 {
     writeHeader(os, "Relative L2 change per iteration; orders still missing");
@@ -223,11 +206,17 @@ bool Foam::functionObjects::solutionChange::read(const dictionary& dict)
             << " is empty: name at least one field" << nl
             << exit(FatalIOError);
     }
-    orders_ = readPositive(dict, "orders");
-    window_ = label(readPositive(dict, "window"));
+    orders_ = readChecked(dict, "orders", allowedScalars::positive());
+    window_ = label(readChecked(dict, "window", allowedScalars::above(1, true)));
     progressInterval_ =
         dict.found("progressInterval")
-      ? label(readPositive(dict, "progressInterval"))
+      ? label
+        (
+            readChecked
+            (
+                dict, "progressInterval", allowedScalars::above(1, true)
+            )
+        )
       : window_;
     nStartUp_ = label(dict.getOrDefault<scalar>("nStartUp", window_));
 
@@ -252,7 +241,7 @@ bool Foam::functionObjects::solutionChange::read(const dictionary& dict)
             monitorNames_.append(e.keyword());
             monitorObjects_.append(m.get<word>("functionObject"));
             monitorResults_.append(m.get<word>("result"));
-            monitorTolerances_.append(readPositive(m, "tolerance"));
+            monitorTolerances_.append(readChecked(m, "tolerance", allowedScalars::positive()));
         }
     }
 

@@ -190,9 +190,6 @@ class solutionChange
             const scalarList& values
         ) const;
 
-        //- Read a positive number, FatalIOError naming the entry otherwise
-        static scalar readPositive(const dictionary& dict, const word& key);
-
         //- Output file header
         void writeFileHeader(Ostream& os);
 

@@ -13,31 +13,7 @@ License
 
 #include "constantPrSutherlandTransport.H"
 #include "IOstreams.H"
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class Thermo>
-Foam::scalar Foam::constantPrSutherlandTransport<Thermo>::readPositive
-(
-    const dictionary& dict,
-    const word& name
-)
-{
-    const dictionary& coeffs = dict.subDict("transport");
-    const scalar value = coeffs.get<scalar>(name);
-
-    if (!(value > 0))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "constantPrSutherland transport: entry '" << name << "' = "
-            << value << " in " << coeffs.name()
-            << " must be positive (range (0, inf))" << nl
-            << exit(FatalIOError);
-    }
-
-    return value;
-}
-
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -48,9 +24,27 @@ Foam::constantPrSutherlandTransport<Thermo>::constantPrSutherlandTransport
 )
 :
     Thermo(dict),
-    As_(readPositive(dict, "As")),
-    Ts_(readPositive(dict, "Ts")),
-    Pr_(readPositive(dict, "Pr"))
+    As_
+    (
+        readChecked
+        (
+            dict.subDict("transport"), "As", allowedScalars::positive()
+        )
+    ),
+    Ts_
+    (
+        readChecked
+        (
+            dict.subDict("transport"), "Ts", allowedScalars::positive()
+        )
+    ),
+    Pr_
+    (
+        readChecked
+        (
+            dict.subDict("transport"), "Pr", allowedScalars::positive()
+        )
+    )
 {}
 
 

@@ -130,12 +130,6 @@ class constantPrSutherlandTransport
         scalar Pr_;
 
 
-    // Private Member Functions
-
-        //- Read a positive coefficient of the transport sub-dictionary
-        static scalar readPositive(const dictionary& dict, const word& name);
-
-
 public:
 
     // Constructors
