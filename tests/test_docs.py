@@ -37,7 +37,7 @@ SOLVER_OPTIONS = ["-cloud", "-newParameters", "-checkInputs", "-resume", "-no-pi
 READERS = (
     "get|getOrDefault|lookup|lookupOrDefault|readIfPresent|found|subDict|subOrEmptyDict"
     "|optionalSubDict|isDict|lookupEntry|lookupEntryPtr|findEntry|readEntry"
-    "|readChecked|readCheckedOrDefault|readPositive|readCoeff"
+    "|readChecked|readCheckedOrDefault|readCoeff"
     "|getBaseProperty|getModelProperty"
 )
 # reader<Type>(["dict",] "name"
