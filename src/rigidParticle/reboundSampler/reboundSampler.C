@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "reboundSampler.H"
+#include "checkedRead.H"
 #include "randomOrientation.H"
 #include "streamSeed.H"
 #include "mathematicalConstants.H"
@@ -75,14 +76,26 @@ void Foam::reboundSampler::histograms::operator+=(const histograms& h)
 
 Foam::reboundSampler::reboundSampler(const dictionary& dict)
 :
-    speed_(dict.get<scalar>("speed")),
+    speed_(readChecked(dict, "speed", allowedScalars::positive())),
     omega_(dict.getOrDefault<vector>("omega", Zero)),
     alpha1_(dict.get<scalarList>("alpha1")),
-    nTrials_(dict.get<label>("nTrials")),
+    nTrials_(readChecked(dict, "nTrials", allowedLabels::above(1, true))),
     seed_(dict.getOrDefault<label>("seed", 1)),
-    rho_(dict.getOrDefault<scalar>("density", 2650)),
-    blockSize_(dict.getOrDefault<label>("blockSize", 16384)),
-    binWidth_(dict.getOrDefault<scalar>("binWidth", 0.01)),
+    rho_
+    (
+        readCheckedOrDefault(dict, "density", 2650, allowedScalars::positive())
+    ),
+    blockSize_
+    (
+        readCheckedOrDefault
+        (
+            dict, "blockSize", 16384, allowedLabels::above(1, true)
+        )
+    ),
+    binWidth_
+    (
+        readCheckedOrDefault(dict, "binWidth", 0.01, allowedScalars::positive())
+    ),
     population_(dict.subDict("population")),
     model_(dict.subOrEmptyDict("rebound")),
     shapes_(population_.shapeTypes()),
@@ -90,7 +103,9 @@ Foam::reboundSampler::reboundSampler(const dictionary& dict)
     nVelocityBins_(label(std::ceil(2*ratioRange/binWidth_))),
     sums_(),
     histograms_(),
-    seconds_(0)
+    seconds_(0),
+    targetError_(-1),
+    reachedError_(-1)
 {
     check(dict);
 }
@@ -100,22 +115,9 @@ Foam::reboundSampler::reboundSampler(const dictionary& dict)
 
 void Foam::reboundSampler::check(const dictionary& dict) const
 {
-    if (!(speed_ > 0) || nTrials_ < 1 || blockSize_ < 1 || !(binWidth_ > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entries out of range: speed " << speed_ << " (> 0), nTrials "
-            << nTrials_ << " (>= 1), blockSize " << blockSize_
-            << " (>= 1), binWidth " << binWidth_ << " (> 0)"
-            << exit(FatalIOError);
-    }
     for (const scalar a : alpha1_)
     {
-        if (!(a > 0 && a <= 90))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'alpha1' has " << a << "; allowed: 0 < alpha1 <= 90"
-                << " [deg]" << exit(FatalIOError);
-        }
+        checkInRange(dict, "alpha1", a, allowedScalars(0, 90, true));
     }
 }
 
@@ -196,7 +198,7 @@ void Foam::reboundSampler::sampleBlock
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::reboundSampler::run(label nThreads)
+Foam::label Foam::reboundSampler::run(label nThreads, const label firstBlock)
 {
     if (nThreads <= 0)
     {
@@ -204,10 +206,12 @@ Foam::label Foam::reboundSampler::run(label nThreads)
     }
 
     const label nRuns = nAngles()*nShapes();
+    const label nPer = nBlocksPerRun() - firstBlock;
+    const label nWork = nRuns*nPer;
     const histograms empty(nContactBins_, nVelocityBins_);
 
     // Sums per block; histograms per thread and run
-    std::vector<sums> blockSums(nBlocks());
+    std::vector<sums> blockSums(nWork);
     std::vector<std::vector<histograms>> threadHists
     (
         nThreads, std::vector<histograms>(nRuns, empty)
@@ -216,13 +220,14 @@ Foam::label Foam::reboundSampler::run(label nThreads)
 
     auto worker = [&](const label threadI)
     {
-        for (label blockI = nextBlock++; blockI < nBlocks(); blockI = nextBlock++)
+        for (label k = nextBlock++; k < nWork; k = nextBlock++)
         {
+            const label runI = k/nPer;
             sampleBlock
             (
-                blockI,
-                blockSums[blockI],
-                threadHists[threadI][blockI/nBlocksPerRun()]
+                runI*nBlocksPerRun() + firstBlock + k % nPer,
+                blockSums[k],
+                threadHists[threadI][runI]
             );
         }
     };
@@ -239,13 +244,21 @@ Foam::label Foam::reboundSampler::run(label nThreads)
             t.join();
         }
     }
-    seconds_ = std::chrono::duration<scalar>
-    (
-        std::chrono::steady_clock::now() - start
-    ).count();
+    seconds_ =
+        (firstBlock > 0 ? seconds_ : 0)
+      + std::chrono::duration<scalar>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count();
 
-    // Reduce: histograms over threads, sums in block order
-    histograms_.assign(nRuns, empty);
+    // Reduce: histograms over threads, sums in block order (a continued
+    // run adds its blocks after the earlier ones: the sums are those of
+    // one run of all the blocks, to the bit)
+    if (firstBlock == 0)
+    {
+        histograms_.assign(nRuns, empty);
+        sums_.assign(nRuns, sums());
+    }
     for (const std::vector<histograms>& th : threadHists)
     {
         for (label runI = 0; runI < nRuns; ++runI)
@@ -253,13 +266,70 @@ Foam::label Foam::reboundSampler::run(label nThreads)
             histograms_[runI] += th[runI];
         }
     }
-    sums_.assign(nRuns, sums());
-    for (label blockI = 0; blockI < nBlocks(); ++blockI)
+    for (label k = 0; k < nWork; ++k)
     {
-        sums_[blockI/nBlocksPerRun()] += blockSums[blockI];
+        sums_[k/nPer] += blockSums[k];
     }
 
     return nThreads;
+}
+
+
+Foam::scalar Foam::reboundSampler::maxRelativeError() const
+{
+    auto relative = [](const scalar mean, const scalar var)
+    {
+        return
+            mag(mean) > VSMALL
+          ? sqrt(max(var, scalar(0)))/mag(mean)
+          : (var > 0 ? GREAT : 0);
+    };
+    scalar worst = 0;
+    for (label angleI = 0; angleI < nAngles(); ++angleI)
+    {
+        for (label row = 0; row < nRows(); ++row)
+        {
+            const rowStatistics m(statistics(angleI, row));
+            worst = max(worst, relative(m.meanV, m.varV));
+            worst = max(worst, relative(m.meanv, m.varv));
+        }
+    }
+    return worst;
+}
+
+
+Foam::label Foam::reboundSampler::runToError
+(
+    label nThreads,
+    const scalar target,
+    const label maxTrials
+)
+{
+    targetError_ = target;
+    nTrials_ = nBlocksPerRun()*blockSize_;
+    label firstBlock = 0;
+    for (;;)
+    {
+        nThreads = run(nThreads, firstBlock);
+        reachedError_ = maxRelativeError();
+        Info<< "reboundStatistics: " << nTrials_ << " trials per angle and"
+            << " shape: largest relative standard error of mean V, v "
+            << reachedError_ << " (target " << target << ")" << endl;
+        if (reachedError_ <= target)
+        {
+            return nThreads;
+        }
+        if (2*nTrials_ > maxTrials)
+        {
+            WarningInFunction
+                << "target error " << target << " NOT reached: maxTrials "
+                << maxTrials << " would be exceeded; error " << reachedError_
+                << " with " << nTrials_ << " trials" << endl;
+            return nThreads;
+        }
+        firstBlock = nBlocksPerRun();
+        nTrials_ *= 2;
+    }
 }
 
 

@@ -19,11 +19,15 @@ Description
     after each time step (postEvolve), at every wall impact with the wall
     model's record of it (wallImpact, see wallImpactResult), and at write
     times (write). A function with running sums keeps them in the cloud's
-    state (writeState, readState), so a restart continues them exactly, on
-    any number of ranks.
+    state (writeState, readState: the totals over all ranks and each rank's
+    own share), so a restart continues them exactly, on any number of
+    ranks. A named DustyCloudSubModel (subModelBase): dict() and
+    coeffDict() are the function's sub-dictionary, localPath() its output
+    folder.
 
     None is mandatory. Functions: wallStatistics, wallFaceStatistics,
-    erosion, particleSummary, parcelHistory, particlePhaseFields.
+    erosion, particleSummary, parcelHistory, particlePhaseFields,
+    targetError.
 
 Usage
     In the cloud's properties, one sub-dictionary per function, its name
@@ -46,6 +50,7 @@ SourceFiles
 #ifndef CloudFunction_H
 #define CloudFunction_H
 
+#include "DustyCloudSubModel.H"
 #include "dictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -63,21 +68,9 @@ namespace Foam
 
 template<class CloudType>
 class CloudFunction
+:
+    public DustyCloudSubModel<CloudType>
 {
-protected:
-
-    // Protected Data
-
-        //- The function's name (its sub-dictionary's keyword)
-        const word name_;
-
-        //- The cloud
-        CloudType& owner_;
-
-        //- The function's dictionary
-        const dictionary dict_;
-
-
 public:
 
     //- Runtime type information
@@ -122,12 +115,8 @@ public:
 
     // Member Functions
 
-        const word& name() const { return name_; }
-        const CloudType& owner() const { return owner_; }
-        const dictionary& dict() const { return dict_; }
-
-        //- Its output folder, postProcessing/<name> of the case
-        fileName outputDir() const;
+        //- Its name (its sub-dictionary's keyword in cloudFunctions)
+        const word& name() const { return this->modelName_; }
 
         //- True if its entries change no result of the run (it only
         //  writes): a restart does not compare them

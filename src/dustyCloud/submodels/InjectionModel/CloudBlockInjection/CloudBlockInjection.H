@@ -104,6 +104,11 @@ protected:
         //- Injected already (from the cloud's state at a restart)
         bool injected_;
 
+        //- The realisation (0: the first; see newRealisation): candidate i
+        //  of realisation k draws from stream (seed, i, k) and is parcel
+        //  k nParcels + i
+        label realisation_;
+
         //- Time taken to locate the parcels [s]
         scalar locateTime_;
 
@@ -147,19 +152,6 @@ protected:
         //- Add candidate i at position x in cell celli
         void addCandidate(const label i, const point& x, const label celli);
 
-        //- Record the injection state in the cloud's state dictionary
-        void setState(const word& key, const dictionary& value);
-
-        //- Read a scalar entry in (lo, hi); FatalIOError naming it
-        scalar readInRange
-        (
-            const word& key,
-            const scalar lo,
-            const scalar hi,
-            const bool closedHi = false
-        ) const;
-
-
 public:
 
     //- Runtime type information
@@ -183,6 +175,9 @@ public:
     virtual void inject();
 
     virtual bool finished() const { return injected_; }
+
+    //- A further realisation from now (streams (seed, i, k + 1))
+    virtual bool newRealisation();
 
     //- Draw the candidates and check their sizes
     virtual void check() { generate(); }
