@@ -69,13 +69,16 @@ from scipy.spatial import Delaunay
 from dustyfoam.freestream import CaseParameterError, FreeStream, read_free_stream
 from dustyfoam.mesh import MeshError, read_mesh_record
 
+DEFAULT_WALL = "cylinder"
+"""The wall patch's name where neither mesh.json nor caseParameters names another."""
+
 REQUIRED_PATCHES: dict[str, str] = {
     "inlet": "patch",
     "outlet": "patch",
-    "cylinder": "wall",
+    DEFAULT_WALL: "wall",
     "frontAndBack": "empty",
 }
-"""Patches the gas case needs, with their types."""
+"""Patches the gas case needs, with their types (the wall's name: ``wall_patch``)."""
 
 
 class GasCaseError(RuntimeError):
@@ -91,13 +94,45 @@ def free_stream(case: Path) -> FreeStream:
 # ----------------------------------------------------------------------------
 
 
+def wall_patch(case: Path) -> str:
+    """Name of the body's wall patch: caseParameters' ``wallPatch``, else mesh.json's, else ``cylinder``.
+
+    ``dustyfoam.bodymesh`` records its ``--wall`` name in mesh.json
+    (``body/wall``); the cylinder mesh records none. Where both name one,
+    they must agree.
+    """
+    params = case / "constant" / "caseParameters"
+    given = FoamFile(params).get("wallPatch") if params.is_file() else None
+    try:
+        recorded = read_mesh_record(case).get("body", {}).get("wall")
+    except MeshError:
+        recorded = None
+    if given is not None:
+        given = str(given)
+        if not re.fullmatch(r"[A-Za-z_]\w*", given):
+            raise GasCaseError(f"{params}: entry 'wallPatch' = {given!r} is not a patch name")
+        if recorded is not None and recorded != given:
+            raise GasCaseError(
+                f"{params}: entry 'wallPatch' = {given!r}, but the mesh's record "
+                f"{case / 'mesh.json'} names the wall {recorded!r}"
+            )
+        return given
+    return str(recorded) if recorded is not None else DEFAULT_WALL
+
+
+def required_patches(case: Path) -> dict[str, str]:
+    """``REQUIRED_PATCHES`` with this case's wall name."""
+    wall = wall_patch(case)
+    return {(wall if name == DEFAULT_WALL else name): kind for name, kind in REQUIRED_PATCHES.items()}
+
+
 def check_case(case: Path) -> FreeStream:
     """Check caseParameters and, if the mesh exists, its patches and their types."""
     fs = free_stream(case)
     boundary = case / "constant" / "polyMesh" / "boundary"
     if boundary.is_file():
         patches = read_boundary(boundary)
-        for name, kind in REQUIRED_PATCHES.items():
+        for name, kind in required_patches(case).items():
             if name not in patches:
                 raise GasCaseError(f"mesh {boundary}: patch '{name}' is missing (have: {', '.join(patches)})")
             if patches[name]["type"] != kind:
@@ -169,7 +204,68 @@ def write_initial_fields(case: Path, time: str = "0") -> int:
     U, p, T = billig_initial_state(fs, C[:, :2])
     for name, values in (("U", U), ("p", p), ("T", T)):
         _replace_internal_field(case / time / name, values)
+    write_change_reference(case, time)
     return len(C)
+
+
+STEADY_MONITOR = "steadyState"
+"""Name of the solutionChange function object in system/monitors (the stop criterion)."""
+
+
+def change_reference(case: Path) -> float | None:
+    """The level's ``steadyReference`` of ``system/levelControls`` (None: the run's own largest change)."""
+    controls = case / "system" / "levelControls"
+    if not controls.is_file():
+        return None
+    level = _mesh_level(case)
+    proc = subprocess.run(
+        ["foamDictionary", str(controls), "-entry", f"{level}/steadyReference", "-value"],
+        capture_output=True, text=True, check=False,
+    )
+    if proc.returncode != 0:
+        return None  # the level counts from its own largest change
+    try:
+        value = float(proc.stdout.strip())
+    except ValueError:
+        value = math.nan
+    if not value > 0:
+        raise GasCaseError(
+            f"{controls}: entry '{level}/steadyReference' = {proc.stdout.strip()!r} must be a positive number "
+            "(range (0, inf))"
+        )
+    return value
+
+
+def write_change_reference(case: Path, time: str = "0") -> float | None:
+    """Start the stop criterion's orders from the level's ``steadyReference`` (if it has one).
+
+    The solutionChange function object counts the orders its fields' change
+    per iteration has fallen from the largest change it has seen, kept as its
+    property ``maxChange`` in ``<time>/uniform/functionObjects/
+    functionObjectProperties``. Written there before the run, the reference
+    is the same for a cold and a sequenced start (a larger change of the run
+    itself still raises it).
+    """
+    reference = change_reference(case)
+    if reference is None:
+        return None
+    fields = subprocess.run(
+        ["foamDictionary", "system/controlDict", "-entry", f"functions/{STEADY_MONITOR}/fields", "-value"],
+        cwd=case, capture_output=True, text=True, check=False,
+    )
+    names = fields.stdout.strip().strip("()").split()
+    if fields.returncode != 0 or not names:
+        raise GasCaseError(f"{case / 'system'}: no function object '{STEADY_MONITOR}' with entry 'fields'")
+    out = case / time / "uniform" / "functionObjects" / "functionObjectProperties"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    values = " ".join(f"{reference:.6g}" for _ in names)
+    out.write_text(
+        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
+        f'    location    "{time}/uniform/functionObjects";\n    object      functionObjectProperties;\n}}\n\n'
+        f"// The stop criterion's reference (system/levelControls {_mesh_level(case)}/steadyReference)\n"
+        f"{STEADY_MONITOR}\n{{\n    maxChange       {len(names)}({values});\n}}\n"
+    )
+    return reference
 
 
 def check_source(case: Path, source: Path) -> None:
@@ -217,6 +313,7 @@ def map_fields(case: Path, source: Path, time: str = "0") -> int:
             mapped[outside] = NearestNDInterpolator(src_xy, values)(xy[outside])
         _replace_internal_field(case / time / name, mapped)
     (case / time / "sequencingSource").write_text(f"{source.resolve()} {src_time}\n")
+    write_change_reference(case, time)
     return len(xy)
 
 
@@ -291,15 +388,18 @@ def summarize(case: Path, time: str | None = None, log: Path | None = None) -> G
         p = np.full(len(C), float(p))
 
     boundary = read_boundary(case / "constant" / "polyMesh" / "boundary")
-    wall = boundary["cylinder"]
+    name = wall_patch(case)
+    if name not in boundary:
+        raise GasCaseError(f"{case}: no wall patch '{name}' in constant/polyMesh/boundary (have: {', '.join(boundary)})")
+    wall = boundary[name]
     start, nf = int(wall["startFace"]), int(wall["nFaces"])
     owner = _read_label_list(case / "constant" / "polyMesh" / "owner")[start : start + nf]
-    Cf = np.asarray(FoamFieldFile(case / "0" / "C").boundary_field["cylinder"]["value"], dtype=float)
+    Cf = np.asarray(FoamFieldFile(case / "0" / "C").boundary_field[name]["value"], dtype=float)
     stag = np.argsort(np.abs(Cf[:, 1]))[:2]
     p_stag = float(np.mean(p[owner[stag]]))
 
     qfile = FoamFieldFile(case / time / "wallHeatFlux")
-    q_wall = np.asarray(qfile.boundary_field["cylinder"]["value"], dtype=float)
+    q_wall = np.asarray(qfile.boundary_field[name]["value"], dtype=float)
     q_stag = -float(np.mean(q_wall[stag]))  # into the wall
 
     standoff = stagnation_line_standoff(fs, C, p)

@@ -90,4 +90,20 @@ surfaceScalarField aphiv_neg("aphiv_neg", phiv_neg + aSf);
 // The largest one-sided fluxes: the local time step's wave speed
 amaxSf = max(mag(aphiv_pos), mag(aphiv_neg));
 
+// Convective fluxes of mass, momentum with pressure, and energy
+phi = aphiv_pos*rho_pos + aphiv_neg*rho_neg;
+
+surfaceVectorField phiU(aphiv_pos*rhoU_pos + aphiv_neg*rhoU_neg);
+phiU.setOriented(true);   // reassembled from the pos and neg parts
+
+surfaceVectorField phiUp(phiU + (a_pos*p_pos + a_neg*p_neg)*mesh.Sf());
+
+surfaceScalarField phiEp
+(
+    "phiEp",
+    aphiv_pos*(rho_pos*(e_pos + 0.5*magSqr(U_pos)) + p_pos)
+  + aphiv_neg*(rho_neg*(e_neg + 0.5*magSqr(U_neg)) + p_neg)
+  + aSf*p_pos - aSf*p_neg
+);
+
 // ************************************************************************* //

@@ -150,7 +150,14 @@ int main(int argc, char *argv[])
                 Info<< "Time = " << runTime.timeName() << nl << endl;
             }
 
-            #include "stageUpdate.H"
+            if (lusgs)
+            {
+                #include "lusgsUpdate.H"
+            }
+            else
+            {
+                #include "stageUpdate.H"
+            }
         }
 
         turbulence->correct();

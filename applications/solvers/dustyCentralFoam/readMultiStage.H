@@ -10,10 +10,13 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 
 Description
-    The stage coefficients alpha_k of dustyCentralFoam: fvSolution's
-    multiStage/coeffs, default (1) (forward Euler, stock rhoCentralFoam).
-    Each must lie in (0, 1], they must increase, and the last must be 1
-    (consistency), otherwise a FatalIOError names the entry.
+    The pseudo-time update of dustyCentralFoam. Explicit (default): the
+    stage coefficients alpha_k, fvSolution's multiStage/coeffs, default (1)
+    (forward Euler, stock rhoCentralFoam); each must lie in (0, 1], they
+    must increase, and the last must be 1 (consistency), otherwise a
+    FatalIOError names the entry. Implicit: fvSolution's sub-dictionary
+    LUSGS (lusgsUpdate.H) with its spectral-radius factor omega >= 1; it
+    excludes a multi-stage update (coeffs other than (1) are refused).
 
 \*---------------------------------------------------------------------------*/
 
@@ -42,6 +45,35 @@ scalarList stageCoeffs(1, scalar(1));
     }
     Info<< "multiStage: " << stageCoeffs.size() << " stage(s), coeffs "
         << stageCoeffs << nl << endl;
+}
+
+bool lusgs = false;
+scalar lusgsOmega = 1;
+{
+    const dictionary& solution = mesh.solutionDict();
+    if (solution.found("LUSGS"))
+    {
+        const dictionary& dict = solution.subDict("LUSGS");
+        lusgs = true;
+        lusgsOmega = dict.getOrDefault<scalar>("omega", 1.5);
+        if (!(lusgsOmega >= 1 && lusgsOmega <= 10))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'omega' " << lusgsOmega << " in " << dict.name()
+                << ": the spectral-radius factor must lie in [1, 10]" << nl
+                << exit(FatalIOError);
+        }
+        if (stageCoeffs.size() != 1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "LUSGS in " << solution.name() << " with multiStage/coeffs "
+                << stageCoeffs << ": the implicit step has one stage;"
+                << " give coeffs (1) or remove LUSGS" << nl
+                << exit(FatalIOError);
+        }
+        Info<< "LUSGS: implicit pseudo-time step, omega " << lusgsOmega
+            << nl << endl;
+    }
 }
 
 // ************************************************************************* //

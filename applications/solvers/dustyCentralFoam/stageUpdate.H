@@ -14,27 +14,13 @@ Description
     for rho, rhoU and rhoE, with the viscous and heat-conduction
     corrections implicit and scaled by alpha. The ddt terms measure from the
     old-time level q^n (the time index changes once per step, so oldTime()
-    is q^n in every stage); the fluxes are those of centralFluxes.H.
+    is q^n in every stage); the fluxes are those of centralFluxes.H, the
+    viscous work that of viscousWork.H.
 
 \*---------------------------------------------------------------------------*/
 
 {
     const dimensionedScalar alpha("alpha", dimless, stageCoeffs[stagei]);
-
-    phi = aphiv_pos*rho_pos + aphiv_neg*rho_neg;
-
-    surfaceVectorField phiU(aphiv_pos*rhoU_pos + aphiv_neg*rhoU_neg);
-    phiU.setOriented(true);   // reassembled from the pos and neg parts
-
-    surfaceVectorField phiUp(phiU + (a_pos*p_pos + a_neg*p_neg)*mesh.Sf());
-
-    surfaceScalarField phiEp
-    (
-        "phiEp",
-        aphiv_pos*(rho_pos*(e_pos + 0.5*magSqr(U_pos)) + p_pos)
-      + aphiv_neg*(rho_neg*(e_neg + 0.5*magSqr(U_neg)) + p_neg)
-      + aSf*p_pos - aSf*p_neg
-    );
 
     const volScalarField muEff("muEff", turbulence->muEff());
     const volTensorField tauMC("tauMC", muEff*dev2(Foam::T(fvc::grad(U))));
@@ -61,15 +47,7 @@ Description
     }
 
     // Energy: convection and viscous work, then implicit conduction
-    const surfaceScalarField sigmaDotU
-    (
-        "sigmaDotU",
-        (
-            fvc::interpolate(muEff)*mesh.magSf()*fvc::snGrad(U)
-          + fvc::dotInterpolate(mesh.Sf(), tauMC)
-        )
-      & (a_pos*U_pos + a_neg*U_neg)
-    );
+    #include "viscousWork.H"
 
     solve
     (
