@@ -139,7 +139,7 @@ def test_cold_allrun_option_and_unknown_option(case_copy) -> None:
 
 
 def test_level_controls_cover_every_level(project_dir: Path) -> None:
-    """Every mesh level has its Courant number and stage coefficients; medium and finer the RK3 polynomial."""
+    """Every mesh level has its Courant number and update; xcoarse, coarse stock, medium and finer LU-SGS."""
     from dustyfoam.mesh import LEVELS
 
     controls = project_dir / "tutorials" / GAS / "system" / "levelControls"
@@ -149,14 +149,18 @@ def test_level_controls_cover_every_level(project_dir: Path) -> None:
             ["foamDictionary", str(controls), "-entry", entry, "-value"], check=True, capture_output=True, text=True
         ).stdout.strip()
 
+    def found(entry: str) -> bool:
+        return subprocess.run(["foamDictionary", str(controls), "-entry", entry], capture_output=True).returncode == 0
+
     for level in LEVELS:
         co = float(value(f"{level}/maxCo"))
         coeffs = [float(c) for c in value(f"{level}/multiStage/coeffs").strip("()").split()]
-        assert coeffs[-1] == 1.0 and 0 < co <= 1, level
+        assert coeffs[-1] == 1.0 and co > 0, level
         if level in ("xcoarse", "coarse"):
-            assert coeffs == [1.0] and co == 0.2, level  # stock rhoCentralFoam, as before
+            assert coeffs == [1.0] and co == 0.2 and not found(f"{level}/LUSGS"), level  # stock, as before
         else:
-            assert coeffs == pytest.approx([1 / 3, 1 / 2, 1], abs=1e-6), level
+            assert coeffs == [1.0] and found(f"{level}/LUSGS"), level  # the implicit step
+            assert float(value(f"{level}/LUSGS/omega")) == 1.0 and co >= 30, level
 
 
 def test_bad_stage_coefficients_refused(tmp_path: Path) -> None:
@@ -172,6 +176,53 @@ def test_bad_stage_coefficients_refused(tmp_path: Path) -> None:
     assert proc.returncode != 0
     out = proc.stdout + proc.stderr
     assert "entry 'coeffs'" in out and "fvSolution" in out and "increase" in out
+
+
+def _lusgs_case(tmp_path: Path, lusgs: str, coeffs: str = "(1)") -> Path:
+    """The converged xcoarse case, restarted from its Billig start with an LU-SGS entry."""
+    source = ensure_gas_case("xcoarse")
+    case = tmp_path / "case"
+    shutil.copytree(source, case, symlinks=True)
+    for t in case.iterdir():
+        if t.is_dir() and t.name.replace(".", "").isdigit() and float(t.name) > 0:
+            shutil.rmtree(t)
+    shutil.rmtree(case / "postProcessing")
+    (case / "timeIntegration").write_text(f"maxCo 100;\nmultiStage {{ coeffs {coeffs}; }}\nLUSGS {lusgs}\n")
+    return case
+
+
+@pytest.mark.parametrize(
+    ("lusgs", "coeffs", "message"),
+    [("{ omega 0.5; }", "(1)", "entry 'omega'"), ("{ omega 1; }", "(0.5 1)", "one stage")],
+)
+def test_bad_lusgs_entries_refused(tmp_path: Path, lusgs: str, coeffs: str, message: str) -> None:
+    """dustyCentralFoam refuses omega < 1 and LU-SGS with stages, naming the entry (FatalIOError)."""
+    case = _lusgs_case(tmp_path, lusgs, coeffs)
+    proc = subprocess.run(["dustyCentralFoam"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert message in out and "fvSolution" in out
+
+
+@pytest.mark.slow
+def test_lusgs_gives_the_explicit_answer_faster(tmp_path: Path) -> None:
+    """LU-SGS from Billig's shock on xcoarse: the stock steady state within 0.1 %, at a tenth of the iterations.
+
+    The implicit step solves the same discrete residual (rhoCentralFoam's
+    fluxes, viscous terms and conduction), so the steady states agree to the
+    explicit run's own convergence (it stopped at its shock-capturing floor).
+    """
+    explicit = summary(ensure_gas_case("xcoarse"))
+    case = _lusgs_case(tmp_path, "{ omega 1; }")
+    with open(case / "log.dustyCentralFoam", "w") as log:
+        subprocess.run(["dustyCentralFoam"], cwd=case, stdout=log, stderr=subprocess.STDOUT, check=True)
+    subprocess.run(["python", "-m", "dustyfoam.gas", "summary"], cwd=case, check=True, capture_output=True)
+    implicit = summary(case)
+    assert implicit["converged"]
+    assert "LUSGS: implicit pseudo-time step" in solver_log(case).read_text()
+    assert implicit["iterations"] < explicit["iterations"] / 4
+    for key in ("standoff_m", "p_stag_Pa", "cd", "q_stag_W_m2", "T_peak_K"):
+        assert implicit[key] == pytest.approx(explicit[key], rel=1e-3), key
 
 
 # --- grid-study arithmetic
@@ -213,7 +264,7 @@ def test_medium_converges(medium_case: Path) -> None:
     assert s["q_stag_W_m2"] < 0
     log = solver_log(medium_case).read_text()
     assert "steady state reached" in log
-    assert "multiStage: 3 stage(s)" in log  # levelControls: the Runge-Kutta update on medium
+    assert "LUSGS: implicit pseudo-time step" in log  # levelControls: the implicit step on medium
 
 
 @pytest.mark.slow

@@ -55,6 +55,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import re
 import subprocess
 import sys
@@ -224,9 +225,10 @@ def change_reference(case: Path) -> float | None:
     )
     if proc.returncode != 0:
         return None  # the level counts from its own largest change
+    lines = proc.stdout.strip().splitlines()
     try:
-        value = float(proc.stdout.strip())
-    except ValueError:
+        value = float(lines[-1])
+    except (ValueError, IndexError):
         value = math.nan
     if not value > 0:
         raise GasCaseError(
@@ -251,9 +253,10 @@ def write_change_reference(case: Path, time: str = "0") -> float | None:
         return None
     fields = subprocess.run(
         ["foamDictionary", "system/controlDict", "-entry", f"functions/{STEADY_MONITOR}/fields", "-value"],
-        cwd=case, capture_output=True, text=True, check=False,
+        cwd=case, capture_output=True, text=True, check=False, env=os.environ | {"PWD": str(case)},
     )
-    names = fields.stdout.strip().strip("()").split()
+    lists = re.findall(r"^\s*\(([^()]*)\)\s*$", fields.stdout, flags=re.M)  # the value, past any warning
+    names = lists[-1].split() if lists else []
     if fields.returncode != 0 or not names:
         raise GasCaseError(f"{case / 'system'}: no function object '{STEADY_MONITOR}' with entry 'fields'")
     out = case / time / "uniform" / "functionObjects" / "functionObjectProperties"

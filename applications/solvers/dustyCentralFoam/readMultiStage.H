@@ -55,7 +55,7 @@ scalar lusgsOmega = 1;
     {
         const dictionary& dict = solution.subDict("LUSGS");
         lusgs = true;
-        lusgsOmega = dict.getOrDefault<scalar>("omega", 1.5);
+        lusgsOmega = dict.getOrDefault<scalar>("omega", 1);
         if (!(lusgsOmega >= 1 && lusgsOmega <= 10))
         {
             FatalIOErrorInFunction(dict)

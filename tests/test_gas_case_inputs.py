@@ -1,0 +1,93 @@
+"""Inputs of the gas case steps that need no solver run: the wall patch's name, the stop criterion's reference.
+
+- The wall patch is ``cylinder`` unless caseParameters (``wallPatch``) or the
+  body mesh's record (mesh.json ``body/wall``) names another; both naming
+  different ones is refused by name.
+- A level with ``steadyReference`` in system/levelControls gets it as the
+  solutionChange function object's starting ``maxChange`` in the start time;
+  a level without gets nothing; a bad value is refused by name.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+from dustyfoam.gas import GasCaseError, change_reference, required_patches, wall_patch, write_change_reference
+
+GAS = "cylinderM3/gas"
+
+
+def _record(case: Path, level: str = "medium", wall: str | None = None) -> None:
+    record: dict = {"level": level, "domain": {}}
+    if wall is not None:
+        record["body"] = {"wall": wall}
+    (case / "mesh.json").write_text(json.dumps(record))
+
+
+def _set(case: Path, file: str, entry: str, value: str) -> None:
+    subprocess.run(["foamDictionary", file, "-entry", entry, "-set", value], cwd=case, check=True, capture_output=True)
+
+
+# --- the wall patch
+
+
+def test_wall_patch_defaults_to_cylinder(case_copy) -> None:
+    case = case_copy(GAS)
+    assert wall_patch(case) == "cylinder"  # no mesh.json yet
+    _record(case)
+    assert wall_patch(case) == "cylinder"
+    assert required_patches(case)["cylinder"] == "wall"
+
+
+def test_wall_patch_from_the_body_mesh_record(case_copy) -> None:
+    case = case_copy(GAS)
+    _record(case, wall="body")
+    assert wall_patch(case) == "body"
+    patches = required_patches(case)
+    assert patches["body"] == "wall" and "cylinder" not in patches
+    assert set(patches) == {"inlet", "outlet", "body", "frontAndBack"}
+
+
+def test_wall_patch_from_case_parameters(case_copy) -> None:
+    case = case_copy(GAS)
+    params = case / "constant" / "caseParameters"
+    params.write_text(params.read_text() + "\nwallPatch   nose;\n")
+    assert wall_patch(case) == "nose"
+    _record(case, wall="nose")
+    assert wall_patch(case) == "nose"
+    _record(case, wall="body")
+    with pytest.raises(GasCaseError, match="'wallPatch' = 'nose'.*'body'"):
+        wall_patch(case)
+
+
+# --- the stop criterion's reference
+
+
+def test_change_reference_written_for_a_level_that_has_one(case_copy) -> None:
+    case = case_copy(GAS)
+    _record(case, level="medium")
+    assert change_reference(case) is None  # the tutorial's medium (LU-SGS) counts from its own largest change
+    assert write_change_reference(case) is None
+    assert not (case / "0" / "uniform").exists()
+
+    _set(case, "system/levelControls", "medium/steadyReference", "1e-2")
+    assert write_change_reference(case) == pytest.approx(1e-2)
+    props = (case / "0" / "uniform" / "functionObjects" / "functionObjectProperties").read_text()
+    found = re.search(r"steadyState\s*\{\s*maxChange\s+3\(([^)]*)\);", props)
+    assert found, props
+    assert [float(v) for v in found.group(1).split()] == pytest.approx([1e-2] * 3)  # rho, rhoU, rhoE
+
+    _record(case, level="coarse")
+    assert change_reference(case) is None
+
+
+def test_bad_change_reference_refused(case_copy) -> None:
+    case = case_copy(GAS)
+    _record(case, level="medium")
+    _set(case, "system/levelControls", "medium/steadyReference", "-1")
+    with pytest.raises(GasCaseError, match="'medium/steadyReference' = '-1'.*positive"):
+        write_change_reference(case)
