@@ -69,20 +69,18 @@ def test_wall_patch_from_case_parameters(case_copy) -> None:
 
 def test_change_reference_written_for_a_level_that_has_one(case_copy) -> None:
     case = case_copy(GAS)
-    _record(case, level="medium")
-    assert change_reference(case) is None  # the tutorial's medium (LU-SGS) counts from its own largest change
+    _record(case, level="coarse")
+    assert change_reference(case) is None  # coarse counts from its own largest change
     assert write_change_reference(case) is None
     assert not (case / "0" / "uniform").exists()
 
-    _set(case, "system/levelControls", "medium/steadyReference", "1e-2")
-    assert write_change_reference(case) == pytest.approx(1e-2)
+    _record(case, level="medium")
+    assert write_change_reference(case) == pytest.approx(1e-2)  # the tutorial's medium
     props = (case / "0" / "uniform" / "functionObjects" / "functionObjectProperties").read_text()
     found = re.search(r"steadyState\s*\{\s*maxChange\s+3\(([^)]*)\);", props)
     assert found, props
     assert [float(v) for v in found.group(1).split()] == pytest.approx([1e-2] * 3)  # rho, rhoU, rhoE
 
-    _record(case, level="coarse")
-    assert change_reference(case) is None
 
 
 def test_bad_change_reference_refused(case_copy) -> None:

@@ -10,6 +10,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
     python benchmarks/gas/bench_gas.py sequence [-levels coarse medium] [-np 2] [-reuse]
     python benchmarks/gas/bench_gas.py grid-study [-levels xcoarse coarse medium] [-o FILE]
     python benchmarks/gas/bench_gas.py schemes [-level medium] [-iterations 600]
+    python benchmarks/gas/bench_gas.py implicit [-levels coarse medium] [-max-minutes 30] [-stock-levels coarse]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
 ``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
@@ -51,6 +52,16 @@ run: the relative L2 change of rho per iteration over the last 100 iterations
 maxCo/0.2), CPU per iteration, and where one further iteration changes rho
 (share of the squared change in the boundary layer 40-65 deg from the
 stagnation line within 0.5 mm of the wall, and beyond 1 mm).
+
+``implicit`` runs each level cold from Billig's shock twice on the same mesh
+with the same stopping rule (system/monitors: the change's orders and the
+monitors): stock ``rhoCentralFoam`` with local time stepping at Courant
+number 0.2 (the explicit reference, capped at ``-max-minutes``; only on
+``-stock-levels``) and ``dustyCentralFoam`` with the level's update of
+system/levelControls (the implicit LU-SGS step on medium and finer, or
+``-lusgs`` on every level). Per run: iterations, CPU and wall time of the
+solver, whether it stopped by itself, and the answer; the table gives the
+differences of the implicit answers from stock's and the CPU ratio.
 
 Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
 """
@@ -504,6 +515,71 @@ def schemes_table(rows: list[dict]) -> str:
 # ----------------------------------------------------------------------------
 
 
+# ----------------------------------------------------------------------------
+# implicit against stock
+# ----------------------------------------------------------------------------
+
+LUSGS_ENTRY = "LUSGS { omega 1; }"
+"""The implicit step as system/levelControls gives it to medium and finer."""
+
+
+def run_cold(level: str, solver: str, max_minutes: float, lusgs: bool) -> dict:
+    """One cold run (Billig start) of ``level`` with ``solver``, stopped by the monitors or after ``max_minutes``."""
+    name = f"implicit-{level}-{solver}{'-lusgs' if lusgs else ''}"
+    case = fresh_case(name)
+    sh(["./Allrun.pre", "-level", level, "-cold"], cwd=case)
+    ti = case / "timeIntegration"
+    if solver == "rhoCentralFoam":
+        ti.write_text("maxCo 0.2;\n")  # stock: forward Euler at the coarse levels' Courant number
+    elif lusgs and "LUSGS" not in ti.read_text():
+        ti.write_text(f"maxCo 100;\nmultiStage {{ coeffs (1); }}\n{LUSGS_ENTRY}\n")
+    log = case / f"log.{solver}"
+    start = time.perf_counter()
+    with open(log, "w") as out:
+        proc = subprocess.Popen([solver], cwd=case, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            proc.wait(timeout=60 * max_minutes)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGINT)  # v1912 writes no time on SIGINT: the last write counts
+            proc.wait()
+    wall = time.perf_counter() - start
+    times = [p.name for p in case.iterdir() if p.is_dir() and _number(p.name) and float(p.name) > 0]
+    row = {"level": level, "solver": solver, "update": ti.read_text().strip(), "wall_s": wall, "case": str(case)}
+    if times:
+        row.update(asdict(summarize(case, log=log)))
+    else:
+        text = log.read_text()
+        cpu = [float(x.split()[2]) for x in text.splitlines() if x.startswith("ExecutionTime")]
+        row.update(converged=False, iterations=text.count("\nTime = "), cpu_time_s=cpu[-1] if cpu else None)
+    return row
+
+
+def implicit_table(rows: list[dict]) -> str:
+    stock = {r["level"]: r for r in rows if r["solver"] == "rhoCentralFoam" and r.get("cd") is not None}
+    lines = [
+        "| level | cells | solver | iterations | stopped by itself | CPU [s] | wall [s] | standoff [mm] | p_stag [Pa] "
+        "| cd | q_stag [W/m²] | vs stock: standoff, p_stag, cd, q_stag | CPU ratio |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        name = r["solver"] + (" (LU-SGS)" if "LUSGS" in r.get("update", "") else "")
+        if r.get("cd") is None:
+            lines.append(f"| {r['level']} | – | {name} | {r['iterations']} | no | {r['cpu_time_s'] or 0:.0f} | "
+                         f"{r['wall_s']:.0f} | – | – | – | – | – | – |")
+            continue
+        ref = stock.get(r["level"])
+        diff, ratio = "–", "–"
+        if ref is not None and ref is not r:
+            diff = ", ".join(f"{100 * (r[k] / ref[k] - 1):+.3f} %" for k in ("standoff_m", "p_stag_Pa", "cd", "q_stag_W_m2"))
+            ratio = f"{ref['cpu_time_s'] / r['cpu_time_s']:.1f}" + ("" if ref["converged"] else " (stock capped)")
+        lines.append(
+            f"| {r['level']} | {r['cells']} | {name} | {r['iterations']} | {'yes' if r['converged'] else 'no'} | "
+            f"{r['cpu_time_s']:.0f} | {r['wall_s']:.0f} | {r['standoff_m'] * 1e3:.4f} | {r['p_stag_Pa']:.1f} | "
+            f"{r['cd']:.5f} | {r['q_stag_W_m2']:.0f} | {diff} | {ratio} |"
+        )
+    return "\n".join(lines)
+
+
 def save(name: str, data: object) -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     meta = {"date": datetime.date.today().isoformat(), "cores": os.cpu_count()}
@@ -543,6 +619,11 @@ def main() -> None:
     p.add_argument("-level", default="medium")
     p.add_argument("-iterations", type=int, default=600)
     p.add_argument("-runs", nargs="+", default=list(SCHEMES), help="names of SCHEMES")
+    p = sub.add_parser("implicit")
+    p.add_argument("-levels", nargs="+", default=["coarse", "medium"])
+    p.add_argument("-stock-levels", nargs="*", default=["coarse"], help="levels to run stock rhoCentralFoam on")
+    p.add_argument("-lusgs", action="store_true", help="LU-SGS on every level, not only where levelControls has it")
+    p.add_argument("-max-minutes", type=float, default=30)
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -571,12 +652,23 @@ def main() -> None:
         for name in args.runs:
             old[name] = run_scheme(source, name, args.iterations)
             save("schemes", list(old.values()))
+    elif args.cmd == "implicit":
+        old = {(r["level"], r["solver"], "LUSGS" in r.get("update", "")): r for r in (load("implicit") or [])}
+        for level in args.levels:
+            runs = (["rhoCentralFoam"] if level in args.stock_levels else []) + ["dustyCentralFoam"]
+            for solver in runs:
+                r = run_cold(level, solver, args.max_minutes, args.lusgs)
+                old[(level, solver, "LUSGS" in r["update"])] = r
+                save("implicit", list(old.values()))
     elif args.cmd == "grid-study":
         print(grid_table(cached_grid_study(args.levels, Path(args.output))))
         return
 
     levels, paper, lts, wall = load("levels"), load("paper-cost"), load("lts-vs-global"), load("wall")
-    seq, schemes = load("sequence"), load("schemes")
+    seq, schemes, implicit = load("sequence"), load("schemes"), load("implicit")
+    if implicit:
+        print(implicit_table(implicit))
+        print()
     if schemes:
         print(schemes_table(schemes))
         print()

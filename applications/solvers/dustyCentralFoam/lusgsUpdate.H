@@ -57,7 +57,9 @@ Description
         \delta q_i = \delta q^*_i - D_i^{-1}\sum_{j>i} U_{ij}\delta q_j .
     \f]
 
-    Boundary and processor faces enter the diagonal only (the neighbour's
+    Further pairs of sweeps (nSweeps > 1) are symmetric Gauss-Seidel
+    iterations on (D + L + U) dq = -R, each cell from its neighbours'
+    latest increments. Boundary and processor faces enter the diagonal only (the neighbour's
     increment is taken as zero: on several ranks the sweeps are
     block-Jacobi). dt_i is the local time step of rhoCentralFoam's
     setRDeltaT.H at controlDict's maxCo, which for LU-SGS may be far above
@@ -205,25 +207,30 @@ Description
         }
     }
 
-    // Forward sweep: (D + L) dq* = -R
+    // Symmetric Gauss-Seidel sweeps on (D + L + U) dq = -R: forward, then
+    // backward, each cell from its neighbours' latest increments. The first
+    // pair is LU-SGS, (D + L) D^-1 (D + U) dq = -R (the forward sweep sees
+    // zero increments above, the backward one the forward's below).
     const cellList& cellFaces = mesh.cells();
     const label nInternal = mesh.nInternalFaces();
     scalarField dRho(mesh.nCells(), Zero);
     vectorField dRhoU(mesh.nCells(), Zero);
     scalarField dRhoE(mesh.nCells(), Zero);
-    for (label i = 0; i < mesh.nCells(); ++i)
+
+    auto relaxCell = [&](const label i)
     {
         scalar sr = rhsRho[i];
         vector sm = rhsRhoU[i];
         scalar sE = rhsRhoE[i];
         for (const label facei : cellFaces[i])
         {
-            if (facei < nInternal && nei[facei] == i)
+            if (facei < nInternal)
             {
-                const label j = own[facei];     // j < i
+                const bool owner = (own[facei] == i);
+                const label j = owner ? nei[facei] : own[facei];
                 offDiagonal
                 (
-                    j, -Sf[facei], psiF[facei],
+                    j, owner ? Sf[facei] : -Sf[facei], psiF[facei],
                     dRho[j], dRhoU[j], dRhoE[j], sr, sm, sE
                 );
             }
@@ -231,29 +238,18 @@ Description
         dRho[i] = sr/D[i];
         dRhoU[i] = sm/D[i];
         dRhoE[i] = sE/D[i];
-    }
+    };
 
-    // Backward sweep: (D + U) dq = D dq*
-    for (label i = mesh.nCells() - 1; i >= 0; --i)
+    for (label sweep = 0; sweep < lusgsSweeps; ++sweep)
     {
-        scalar sr = 0;
-        vector sm = Zero;
-        scalar sE = 0;
-        for (const label facei : cellFaces[i])
+        for (label i = 0; i < mesh.nCells(); ++i)
         {
-            if (facei < nInternal && own[facei] == i)
-            {
-                const label j = nei[facei];     // j > i
-                offDiagonal
-                (
-                    j, Sf[facei], psiF[facei],
-                    dRho[j], dRhoU[j], dRhoE[j], sr, sm, sE
-                );
-            }
+            relaxCell(i);
         }
-        dRho[i] += sr/D[i];
-        dRhoU[i] += sm/D[i];
-        dRhoE[i] += sE/D[i];
+        for (label i = mesh.nCells() - 1; i >= 0; --i)
+        {
+            relaxCell(i);
+        }
     }
 
     // Positivity: at most half of rho and of T removed in one step

@@ -15,8 +15,10 @@ Description
     (forward Euler, stock rhoCentralFoam); each must lie in (0, 1], they
     must increase, and the last must be 1 (consistency), otherwise a
     FatalIOError names the entry. Implicit: fvSolution's sub-dictionary
-    LUSGS (lusgsUpdate.H) with its spectral-radius factor omega >= 1; it
-    excludes a multi-stage update (coeffs other than (1) are refused).
+    LUSGS (lusgsUpdate.H) with its spectral-radius factor omega in [1, 10]
+    (default 1) and nSweeps in [1, 100] (default 1: LU-SGS; more: symmetric
+    Gauss-Seidel pairs); it excludes a multi-stage update (coeffs other
+    than (1) are refused).
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,6 +51,7 @@ scalarList stageCoeffs(1, scalar(1));
 
 bool lusgs = false;
 scalar lusgsOmega = 1;
+label lusgsSweeps = 1;
 {
     const dictionary& solution = mesh.solutionDict();
     if (solution.found("LUSGS"))
@@ -71,8 +74,16 @@ scalar lusgsOmega = 1;
                 << " give coeffs (1) or remove LUSGS" << nl
                 << exit(FatalIOError);
         }
+        lusgsSweeps = dict.getOrDefault<label>("nSweeps", 1);
+        if (lusgsSweeps < 1 || lusgsSweeps > 100)
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'nSweeps' " << lusgsSweeps << " in " << dict.name()
+                << ": the pairs of sweeps per step must lie in [1, 100]" << nl
+                << exit(FatalIOError);
+        }
         Info<< "LUSGS: implicit pseudo-time step, omega " << lusgsOmega
-            << nl << endl;
+            << ", " << lusgsSweeps << " pair(s) of sweeps" << nl << endl;
     }
 }
 
