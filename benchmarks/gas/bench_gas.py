@@ -11,6 +11,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
     python benchmarks/gas/bench_gas.py grid-study [-levels xcoarse coarse medium] [-o FILE]
     python benchmarks/gas/bench_gas.py schemes [-level medium] [-iterations 600]
     python benchmarks/gas/bench_gas.py implicit [-levels coarse medium] [-max-minutes 30] [-stock-levels coarse]
+                                                [-stock-cached coarse] [-lusgs]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
 ``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
@@ -62,6 +63,9 @@ system/levelControls (the implicit LU-SGS step on medium and finer, or
 ``-lusgs`` on every level). Per run: iterations, CPU and wall time of the
 solver, whether it stopped by itself, and the answer; the table gives the
 differences of the implicit answers from stock's and the CPU ratio.
+``-stock-cached L`` takes level L's stock run from the project cache's
+cold forward-Euler entry instead (dustyCentralFoam with one stage gives
+stock's fields to the last bit).
 
 Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
 """
@@ -519,7 +523,7 @@ def schemes_table(rows: list[dict]) -> str:
 # implicit against stock
 # ----------------------------------------------------------------------------
 
-LUSGS_ENTRY = "LUSGS { omega 1; }"
+LUSGS_ENTRY = "LUSGS { omega 1; nSweeps 2; }"
 """The implicit step as system/levelControls gives it to medium and finer."""
 
 
@@ -554,6 +558,19 @@ def run_cold(level: str, solver: str, max_minutes: float, lusgs: bool) -> dict:
     return row
 
 
+def cached_stock(level: str) -> dict | None:
+    """The project cache's cold entry of ``level`` if it ran forward Euler (stock rhoCentralFoam to the bit)."""
+    case = gascase.cached_case(level, False, True) or gascase.cached_case(level, False, False)
+    if case is None or "LUSGS" in (case / "timeIntegration").read_text():
+        return None
+    s = json.loads((case / "postProcessing" / "gasSummary.json").read_text())
+    if s["start"] != "billig" or "coeffs          ( 1 )" not in (case / "timeIntegration").read_text():
+        return None
+    s.update(level=level, solver="rhoCentralFoam", update=(case / "timeIntegration").read_text().strip(),
+             wall_s=s["wall_time_s"], case=str(case), from_cache=True)
+    return s
+
+
 def implicit_table(rows: list[dict]) -> str:
     stock = {r["level"]: r for r in rows if r["solver"] == "rhoCentralFoam" and r.get("cd") is not None}
     lines = [
@@ -563,6 +580,8 @@ def implicit_table(rows: list[dict]) -> str:
     ]
     for r in rows:
         name = r["solver"] + (" (LU-SGS)" if "LUSGS" in r.get("update", "") else "")
+        if r.get("from_cache"):
+            name = "dustyCentralFoam forward Euler (stock to the bit; cache entry)"
         if r.get("cd") is None:
             lines.append(f"| {r['level']} | – | {name} | {r['iterations']} | no | {r['cpu_time_s'] or 0:.0f} | "
                          f"{r['wall_s']:.0f} | – | – | – | – | – | – |")
@@ -623,6 +642,8 @@ def main() -> None:
     p.add_argument("-levels", nargs="+", default=["coarse", "medium"])
     p.add_argument("-stock-levels", nargs="*", default=["coarse"], help="levels to run stock rhoCentralFoam on")
     p.add_argument("-lusgs", action="store_true", help="LU-SGS on every level, not only where levelControls has it")
+    p.add_argument("-stock-cached", nargs="*", default=[],
+                   help="levels whose stock run is the project cache's forward-Euler entry (bit-identical to stock)")
     p.add_argument("-max-minutes", type=float, default=30)
     sub.add_parser("table")
     args = parser.parse_args()
@@ -655,7 +676,10 @@ def main() -> None:
     elif args.cmd == "implicit":
         old = {(r["level"], r["solver"], "LUSGS" in r.get("update", "")): r for r in (load("implicit") or [])}
         for level in args.levels:
-            runs = (["rhoCentralFoam"] if level in args.stock_levels else []) + ["dustyCentralFoam"]
+            stock = cached_stock(level) if level in args.stock_cached else None
+            if stock is not None:
+                old[(level, "rhoCentralFoam", False)] = stock
+            runs = (["rhoCentralFoam"] if level in args.stock_levels and stock is None else []) + ["dustyCentralFoam"]
             for solver in runs:
                 r = run_cold(level, solver, args.max_minutes, args.lusgs)
                 old[(level, solver, "LUSGS" in r["update"])] = r

@@ -19,8 +19,9 @@ Description
     rhoCentralFoam (Kurganov & Tadmor's central-upwind fluxes, J. Comput.
     Phys. 160 (2000) 241, eqs. 4.1-4.4 and 4.13; Greenshields et al., Int.
     J. Numer. Meth. Fluids 63 (2010) 1, eqs. 7-12; psiThermo, laminar or
-    turbulent) with a multi-stage explicit update in each time step, for
-    steady states by local time stepping.
+    turbulent) with a multi-stage explicit update in each time step, or an
+    implicit LU-SGS step (lusgsUpdate.H), for steady states by local time
+    stepping.
 
     Stock rhoCentralFoam advances each iteration by one forward-Euler step.
     Where the limiters are inactive (smooth, well resolved flow: ratio of
@@ -76,6 +77,16 @@ Usage
         coeffs   | alpha_k in (0, 1], increasing, the last = 1  | (1)
     \endtable
 
+    The implicit step instead (lusgsUpdate.H; multiStage absent or (1)):
+    \verbatim
+    LUSGS
+    {
+        omega       1;      // factor on the spectral radius, [1, 10]
+        nSweeps     2;      // pairs of Gauss-Seidel sweeps, [1, 100]
+    }
+    \endverbatim
+    with a local Courant number (maxCo) far above 1, e.g. 100.
+
     Everything else (fields, thermophysicalProperties, fvSchemes with
     fluxScheme and localEuler, controlDict's maxCo, maxDeltaT and
     rDeltaTSmoothingCoeff) is as for rhoCentralFoam; maxCo sets the step
@@ -98,7 +109,7 @@ int main(int argc, char *argv[])
     (
         "Density-based compressible flow solver based on central-upwind"
         " schemes of Kurganov and Tadmor, with a multi-stage explicit update"
-        " for steady states."
+        " or an implicit LU-SGS step for steady states."
     );
 
     #define NO_CONTROL

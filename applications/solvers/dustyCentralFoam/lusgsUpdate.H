@@ -13,7 +13,7 @@ Description
     One implicit pseudo-time step of dustyCentralFoam: matrix-free LU-SGS
     (lower-upper symmetric Gauss-Seidel; Jameson & Yoon, AIAA J. 25 (1987)
     929; in the matrix-free form for unstructured meshes of Luo, Baum &
-    Loehner, J. Comput. Phys. 146 (1998) 664, eqs. 10-17, and Sharov &
+    Loehner, J. Comput. Phys. 146 (1998) 664, and Sharov &
     Nakahashi, AIAA J. 36 (1998) 484) on the residual of rhoCentralFoam.
 
     The residual R(q) of cell i (integrated over its volume V_i) is the
@@ -59,9 +59,9 @@ Description
 
     Further pairs of sweeps (nSweeps > 1) are symmetric Gauss-Seidel
     iterations on (D + L + U) dq = -R, each cell from its neighbours'
-    latest increments. Boundary and processor faces enter the diagonal only (the neighbour's
-    increment is taken as zero: on several ranks the sweeps are
-    block-Jacobi). dt_i is the local time step of rhoCentralFoam's
+    latest increments. Boundary and processor faces enter the diagonal
+    only (the neighbour's increment is taken as zero: on several ranks the
+    sweeps are block-Jacobi). dt_i is the local time step of rhoCentralFoam's
     setRDeltaT.H at controlDict's maxCo, which for LU-SGS may be far above
     1 (the operator is diagonally dominant for any dt). An increment that
     would lower rho or T by more than half in a cell is scaled down there
