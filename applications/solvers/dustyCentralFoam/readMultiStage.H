@@ -10,10 +10,15 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 
 Description
-    The stage coefficients alpha_k of dustyCentralFoam: fvSolution's
-    multiStage/coeffs, default (1) (forward Euler, stock rhoCentralFoam).
-    Each must lie in (0, 1], they must increase, and the last must be 1
-    (consistency), otherwise a FatalIOError names the entry.
+    The pseudo-time update of dustyCentralFoam. Explicit (default): the
+    stage coefficients alpha_k, fvSolution's multiStage/coeffs, default (1)
+    (forward Euler, stock rhoCentralFoam); each must lie in (0, 1], they
+    must increase, and the last must be 1 (consistency), otherwise a
+    FatalIOError names the entry. Implicit: fvSolution's sub-dictionary
+    LUSGS (lusgsUpdate.H) with its spectral-radius factor omega in [1, 10]
+    (default 1) and nSweeps in [1, 100] (default 1: LU-SGS; more: symmetric
+    Gauss-Seidel pairs); it excludes a multi-stage update (coeffs other
+    than (1) are refused).
 
 \*---------------------------------------------------------------------------*/
 
@@ -42,6 +47,44 @@ scalarList stageCoeffs(1, scalar(1));
     }
     Info<< "multiStage: " << stageCoeffs.size() << " stage(s), coeffs "
         << stageCoeffs << nl << endl;
+}
+
+bool lusgs = false;
+scalar lusgsOmega = 1;
+label lusgsSweeps = 1;
+{
+    const dictionary& solution = mesh.solutionDict();
+    if (solution.found("LUSGS"))
+    {
+        const dictionary& dict = solution.subDict("LUSGS");
+        lusgs = true;
+        lusgsOmega = dict.getOrDefault<scalar>("omega", 1);
+        if (!(lusgsOmega >= 1 && lusgsOmega <= 10))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'omega' " << lusgsOmega << " in " << dict.name()
+                << ": the spectral-radius factor must lie in [1, 10]" << nl
+                << exit(FatalIOError);
+        }
+        if (stageCoeffs.size() != 1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "LUSGS in " << solution.name() << " with multiStage/coeffs "
+                << stageCoeffs << ": the implicit step has one stage;"
+                << " give coeffs (1) or remove LUSGS" << nl
+                << exit(FatalIOError);
+        }
+        lusgsSweeps = dict.getOrDefault<label>("nSweeps", 1);
+        if (lusgsSweeps < 1 || lusgsSweeps > 100)
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'nSweeps' " << lusgsSweeps << " in " << dict.name()
+                << ": the pairs of sweeps per step must lie in [1, 100]" << nl
+                << exit(FatalIOError);
+        }
+        Info<< "LUSGS: implicit pseudo-time step, omega " << lusgsOmega
+            << ", " << lusgsSweeps << " pair(s) of sweeps" << nl << endl;
+    }
 }
 
 // ************************************************************************* //
