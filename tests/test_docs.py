@@ -82,10 +82,21 @@ def application_options() -> set[str]:
     return names
 
 
+def project_files(top: str) -> list[Path]:
+    """The files of the project under ``top``: those git tracks (run results in the
+    tutorials -- time folders, studies -- are not the project's and may be many)."""
+    import subprocess
+
+    proc = subprocess.run(["git", "ls-files", "-z", top], cwd=ROOT, capture_output=True)
+    if proc.returncode == 0 and proc.stdout:
+        return [ROOT / name for name in proc.stdout.decode().split("\0") if name]
+    return [p for p in sorted((ROOT / top).rglob("*")) if p.is_file()]
+
+
 def script_options() -> set[str]:
     names = set()
-    for p in (ROOT / "tutorials").rglob("All*"):
-        if p.is_file():
+    for p in project_files("tutorials"):
+        if p.name.startswith("All") and p.is_file():
             for m in SHELL_OPTION.finditer(p.read_text(encoding="utf-8")):
                 names.add(m.group(1) or m.group(2))
     return names
@@ -121,7 +132,7 @@ def all_dictionary_keys() -> set[str]:
     """Every keyword of every OpenFOAM dictionary under tutorials/ and applications/."""
     names = set()
     for top in ("tutorials", "applications"):
-        for p in (ROOT / top).rglob("*"):
+        for p in project_files(top):
             if not p.is_file() or p.suffix in (".py", ".md", ".C", ".H", ".png", ".csv", ".json"):
                 continue
             try:
@@ -189,7 +200,7 @@ def test_cited_doc_sections_exist() -> None:
         sections[p.name] = set(re.findall(r"^#+\s+(\d+)\.", p.read_text(encoding="utf-8"), flags=re.M))
     bad = []
     for top in ("src", "applications", "python", "tests", "tutorials", "benchmarks"):
-        for p in (ROOT / top).rglob("*"):
+        for p in project_files(top):
             if not p.is_file() or "lnInclude" in p.parts or "__pycache__" in p.parts:
                 continue
             try:
@@ -210,7 +221,7 @@ def test_no_references_outside_the_repository() -> None:
     places = ["src", "applications", "python", "tests", "tutorials", "benchmarks", "bin", "etc", "doc"]
     files = [ROOT / "README.md", ROOT / "CHANGELOG.md"]
     for top in places:
-        files += [p for p in (ROOT / top).rglob("*") if p.is_file()]
+        files += project_files(top)
     for p in files:
         if not p.is_file() or "lnInclude" in p.parts or "__pycache__" in p.parts or p == Path(__file__):
             continue

@@ -95,6 +95,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "checkedRead.H"
 #include "psiThermo.H"
 #include "turbulentFluidThermoModel.H"
 #include "directionInterpolate.H"

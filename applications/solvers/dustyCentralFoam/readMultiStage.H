@@ -58,14 +58,9 @@ label lusgsSweeps = 1;
     {
         const dictionary& dict = solution.subDict("LUSGS");
         lusgs = true;
-        lusgsOmega = dict.getOrDefault<scalar>("omega", 1);
-        if (!(lusgsOmega >= 1 && lusgsOmega <= 10))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'omega' " << lusgsOmega << " in " << dict.name()
-                << ": the spectral-radius factor must lie in [1, 10]" << nl
-                << exit(FatalIOError);
-        }
+        // the spectral-radius factor
+        lusgsOmega =
+            readCheckedOrDefault(dict, "omega", 1, allowedScalars::closed(1, 10));
         if (stageCoeffs.size() != 1)
         {
             FatalIOErrorInFunction(dict)
@@ -74,14 +69,12 @@ label lusgsSweeps = 1;
                 << " give coeffs (1) or remove LUSGS" << nl
                 << exit(FatalIOError);
         }
-        lusgsSweeps = dict.getOrDefault<label>("nSweeps", 1);
-        if (lusgsSweeps < 1 || lusgsSweeps > 100)
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'nSweeps' " << lusgsSweeps << " in " << dict.name()
-                << ": the pairs of sweeps per step must lie in [1, 100]" << nl
-                << exit(FatalIOError);
-        }
+        // the pairs of sweeps per step
+        lusgsSweeps =
+            readCheckedOrDefault
+            (
+                dict, "nSweeps", 1, allowedLabels::closed(1, 100)
+            );
         Info<< "LUSGS: implicit pseudo-time step, omega " << lusgsOmega
             << ", " << lusgsSweeps << " pair(s) of sweeps" << nl << endl;
     }
