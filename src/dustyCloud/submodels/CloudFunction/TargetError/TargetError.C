@@ -80,7 +80,7 @@ Foam::TargetError<CloudType>::statistics() const
         << "entry statistics " << statisticsName_ << ": no wallStatistics"
         << " function of that name in cloudFunctions; the cloud has "
         << names << exit(FatalIOError);
-    return dynamic_cast<const WallStatistics<CloudType>&>(*this).statistics();
+    return NullObjectRef<wallStatistics>();
 }
 
 
