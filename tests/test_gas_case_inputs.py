@@ -4,14 +4,15 @@
   body mesh's record (mesh.json ``body/wall``) names another; both naming
   different ones is refused by name.
 - A level with ``steadyReference`` in system/levelControls gets it as the
-  solutionChange function object's starting ``maxChange`` in the start time;
-  a level without gets nothing; a bad value is refused by name.
+  solutionChange function object's entry ``reference`` (the file
+  ``steadyReference`` that system/monitors includes); a level without gets
+  none; a bad value is refused by name.
 """
 
 from __future__ import annotations
 
 import json
-import re
+import os
 import subprocess
 from pathlib import Path
 
@@ -69,18 +70,20 @@ def test_wall_patch_from_case_parameters(case_copy) -> None:
 
 def test_change_reference_written_for_a_level_that_has_one(case_copy) -> None:
     case = case_copy(GAS)
-    _record(case, level="coarse")
-    assert change_reference(case) is None  # coarse counts from its own largest change
-    assert write_change_reference(case) is None
-    assert not (case / "0" / "uniform").exists()
-
     _record(case, level="medium")
     assert write_change_reference(case) == pytest.approx(1e-2)  # the tutorial's medium
-    props = (case / "0" / "uniform" / "functionObjects" / "functionObjectProperties").read_text()
-    found = re.search(r"steadyState\s*\{\s*maxChange\s+3\(([^)]*)\);", props)
-    assert found, props
-    assert [float(v) for v in found.group(1).split()] == pytest.approx([1e-2] * 3)  # rho, rhoU, rhoE
+    # system/monitors includes it in the stop criterion's dictionary
+    proc = subprocess.run(
+        ["foamDictionary", "system/controlDict", "-entry", "functions/steadyState/reference", "-value"],
+        cwd=case, capture_output=True, text=True, env=os.environ | {"PWD": str(case)},
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert float(proc.stdout.split()[-1]) == pytest.approx(1e-2)
 
+    _record(case, level="xcoarse")
+    assert change_reference(case) is None  # xcoarse counts from its own largest change
+    assert write_change_reference(case) is None
+    assert not (case / "steadyReference").exists()  # the medium one is gone
 
 
 def test_bad_change_reference_refused(case_copy) -> None:

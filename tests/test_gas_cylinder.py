@@ -87,8 +87,10 @@ def test_coarse_answer_kept(coarse_gas_case: Path) -> None:
 def test_solver_log_has_progress_lines(coarse_gas_case: Path) -> None:
     log = solver_log(coarse_gas_case).read_text()
     lines = [line for line in log.splitlines() if line.startswith("solutionChange: iteration")]
-    assert len(lines) >= 5
+    # one every steadyWindow (500) iterations, the first and the last
+    assert len(lines) >= summary(coarse_gas_case)["iterations"] // 500 + 1
     assert any("iterations left" in line for line in lines)
+    assert "orders counted from the reference change 0.01" in log  # levelControls coarse/steadyReference
     assert "steady state reached" in log
 
 

@@ -139,7 +139,7 @@ def test_cold_allrun_option_and_unknown_option(case_copy) -> None:
 
 
 def test_level_controls_cover_every_level(project_dir: Path) -> None:
-    """Every mesh level has its Courant number and update; xcoarse, coarse stock, medium and finer LU-SGS."""
+    """Every mesh level has its Courant number and update; xcoarse stock, coarse and finer LU-SGS."""
     from dustyfoam.mesh import LEVELS
 
     controls = project_dir / "tutorials" / GAS / "system" / "levelControls"
@@ -156,7 +156,7 @@ def test_level_controls_cover_every_level(project_dir: Path) -> None:
         co = float(value(f"{level}/maxCo"))
         coeffs = [float(c) for c in value(f"{level}/multiStage/coeffs").strip("()").split()]
         assert coeffs[-1] == 1.0 and co > 0, level
-        if level in ("xcoarse", "coarse"):
+        if level == "xcoarse":
             assert coeffs == [1.0] and co == 0.2 and not found(f"{level}/LUSGS"), level  # stock, as before
         else:
             assert coeffs == [1.0] and found(f"{level}/LUSGS"), level  # the implicit step
@@ -252,8 +252,7 @@ def medium_case() -> Path:
     return ensure_gas_case("medium")
 
 
-@pytest.mark.slow
-@pytest.mark.finegas
+@pytest.mark.slow  # medium sequenced from coarse: ~100 CPU s once, then cached
 def test_medium_converges(medium_case: Path) -> None:
     s = summary(medium_case)
     assert s["converged"], "stopped by the iteration cap, not by the steady-state criterion"
@@ -267,8 +266,7 @@ def test_medium_converges(medium_case: Path) -> None:
     assert "LUSGS: implicit pseudo-time step" in log  # levelControls: the implicit step on medium
 
 
-@pytest.mark.slow
-@pytest.mark.finegas
+@pytest.mark.slow  # medium cold: ~140 CPU s once, then cached
 def test_sequenced_medium_agrees_with_cold_medium(medium_case: Path) -> None:
     cold = summary(ensure_gas_case("medium", cold=True))
     seq = summary(medium_case)

@@ -205,12 +205,15 @@ def write_initial_fields(case: Path, time: str = "0") -> int:
     U, p, T = billig_initial_state(fs, C[:, :2])
     for name, values in (("U", U), ("p", p), ("T", T)):
         _replace_internal_field(case / time / name, values)
-    write_change_reference(case, time)
+    write_change_reference(case)
     return len(C)
 
 
 STEADY_MONITOR = "steadyState"
 """Name of the solutionChange function object in system/monitors (the stop criterion)."""
+
+STEADY_REFERENCE = "steadyReference"
+"""File in the case folder with the stop criterion's ``reference`` entry (included by system/monitors)."""
 
 
 def change_reference(case: Path) -> float | None:
@@ -238,35 +241,26 @@ def change_reference(case: Path) -> float | None:
     return value
 
 
-def write_change_reference(case: Path, time: str = "0") -> float | None:
-    """Start the stop criterion's orders from the level's ``steadyReference`` (if it has one).
+def write_change_reference(case: Path) -> float | None:
+    """Write the level's ``steadyReference`` as the stop criterion's ``reference`` (if it has one).
 
     The solutionChange function object counts the orders its fields' change
-    per iteration has fallen from the largest change it has seen, kept as its
-    property ``maxChange`` in ``<time>/uniform/functionObjects/
-    functionObjectProperties``. Written there before the run, the reference
-    is the same for a cold and a sequenced start (a larger change of the run
-    itself still raises it).
+    per iteration has fallen from its entry ``reference``, or, without it,
+    from the largest change it has seen (which depends on the start).
+    ``system/monitors`` includes ``<case>/steadyReference`` in the
+    function object's dictionary if it is there: written here from
+    ``system/levelControls``, the reference is the same for a cold and a
+    sequenced start. A level without one gets no file (an old one is removed).
     """
     reference = change_reference(case)
+    out = case / STEADY_REFERENCE
     if reference is None:
+        out.unlink(missing_ok=True)
         return None
-    fields = subprocess.run(
-        ["foamDictionary", "system/controlDict", "-entry", f"functions/{STEADY_MONITOR}/fields", "-value"],
-        cwd=case, capture_output=True, text=True, check=False, env=os.environ | {"PWD": str(case)},
-    )
-    lists = re.findall(r"^\s*\(([^()]*)\)\s*$", fields.stdout, flags=re.M)  # the value, past any warning
-    names = lists[-1].split() if lists else []
-    if fields.returncode != 0 or not names:
-        raise GasCaseError(f"{case / 'system'}: no function object '{STEADY_MONITOR}' with entry 'fields'")
-    out = case / time / "uniform" / "functionObjects" / "functionObjectProperties"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    values = " ".join(f"{reference:.6g}" for _ in names)
     out.write_text(
-        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
-        f'    location    "{time}/uniform/functionObjects";\n    object      functionObjectProperties;\n}}\n\n'
-        f"// The stop criterion's reference (system/levelControls {_mesh_level(case)}/steadyReference)\n"
-        f"{STEADY_MONITOR}\n{{\n    maxChange       {len(names)}({values});\n}}\n"
+        f"// The stop criterion's reference: system/levelControls {_mesh_level(case)}/steadyReference\n"
+        f"// (written by python -m dustyfoam.gas init/map, included by system/monitors)\n"
+        f"reference       {reference:.6g};\n"
     )
     return reference
 
@@ -316,7 +310,7 @@ def map_fields(case: Path, source: Path, time: str = "0") -> int:
             mapped[outside] = NearestNDInterpolator(src_xy, values)(xy[outside])
         _replace_internal_field(case / time / name, mapped)
     (case / time / "sequencingSource").write_text(f"{source.resolve()} {src_time}\n")
-    write_change_reference(case, time)
+    write_change_reference(case)
     return len(xy)
 
 

@@ -175,6 +175,7 @@ Foam::functionObjects::solutionChange::solutionChange
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
     orders_(1),
+    reference_(-1),
     window_(1),
     progressInterval_(1),
     nStartUp_(0),
@@ -207,6 +208,19 @@ bool Foam::functionObjects::solutionChange::read(const dictionary& dict)
             << exit(FatalIOError);
     }
     orders_ = readChecked(dict, "orders", allowedScalars::positive());
+    reference_ =
+        dict.found("reference")
+      ? readChecked(dict, "reference", allowedScalars::positive())
+      : scalar(-1);
+    Info<< type() << ' ' << name() << ": orders counted from ";
+    if (reference_ > 0)
+    {
+        Info<< "the reference change " << reference_ << nl;
+    }
+    else
+    {
+        Info<< "the run's largest change" << nl;
+    }
     window_ = label(readChecked(dict, "window", allowedScalars::above(1, true)));
     progressInterval_ =
         dict.found("progressInterval")
@@ -260,6 +274,44 @@ bool Foam::functionObjects::solutionChange::read(const dictionary& dict)
 }
 
 
+Foam::label Foam::functionObjects::solutionChange::monitorSettling
+(
+    const label monitori,
+    const label iteration
+) const
+{
+    if (steadyMonitor(monitori, iteration))
+    {
+        return 0;
+    }
+
+    const DynamicList<Tuple2<label, scalar>>& h = monitorHistory_[monitori];
+    label left =
+        firstIteration_ < 0 ? window_ : firstIteration_ + window_ - iteration;
+    if (h.empty())
+    {
+        return max(left, label(0));
+    }
+
+    scalar mean = 0;
+    for (const auto& s : h)
+    {
+        mean += s.second();
+    }
+    mean /= h.size();
+
+    for (const auto& s : h)
+    {
+        if (mag(s.second() - mean) > monitorTolerances_[monitori])
+        {
+            left = max(left, s.first() + window_ - iteration);
+        }
+    }
+
+    return max(left, label(1));
+}
+
+
 void Foam::functionObjects::solutionChange::progressLine
 (
     const label iteration,
@@ -286,14 +338,27 @@ void Foam::functionObjects::solutionChange::progressLine
             << (steadyMonitor(monitori, iteration) ? "" : " (changing)");
     }
 
+    // The monitors' and the start-up's share of the iterations left
+    label settling = max(nStartUp_ - iteration, label(0));
+    forAll(monitorNames_, monitori)
+    {
+        settling = max(settling, monitorSettling(monitori, iteration));
+    }
+
     const scalar rate = -slope(missingHistory_);
     if (missing <= 0)
     {
         os  << "; change criterion met";
+        if (settling > 0)
+        {
+            os  << "; at least " << settling << " iterations left"
+                << " (monitors' window)";
+        }
     }
     else if (rate > 0)
     {
-        os  << "; about " << label(missing/rate) << " iterations left";
+        os  << "; about " << max(label(missing/rate), settling)
+            << " iterations left";
     }
     else
     {
@@ -335,8 +400,11 @@ bool Foam::functionObjects::solutionChange::execute()
             return true;    // first iteration: no old time level yet
         }
         maxChange_[fieldi] = max(maxChange_[fieldi], change[fieldi]);
-        const scalar fallen =
-            Foam::log10(maxChange_[fieldi]/max(change[fieldi], VSMALL));
+        const scalar fallen = Foam::log10
+        (
+            (reference_ > 0 ? reference_ : maxChange_[fieldi])
+           /max(change[fieldi], VSMALL)
+        );
         missing = max(missing, orders_ - fallen);
     }
     setProperty("maxChange", maxChange_);

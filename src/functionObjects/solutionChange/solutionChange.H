@@ -27,9 +27,11 @@ Description
     \f]
 
     (f^o: the field at the start of the iteration), and how many orders of
-    magnitude it has fallen from the largest value seen in the run,
-    log10(max epsilon_f/epsilon_f). The run is steady, and is ended with a
-    final write, once
+    magnitude it has fallen from its reference, log10(epsilon_ref/epsilon_f):
+    the entry \c reference if given (the same for every start of a case, cold
+    or from a converged coarser solution), otherwise the largest value seen
+    in the run (which depends on the start). The run is steady, and is
+    ended with a final write, once
 
     - every field has fallen by at least \c orders, and
     - every monitored quantity (a result of another function object, e.g.
@@ -39,9 +41,12 @@ Description
 
     Every \c progressInterval iterations it logs one line with the change
     of each field, the monitored values, and an estimate of the iterations
-    left: the orders still missing divided by the rate at which the worst
-    field has been falling over the last \c window iterations (least
-    squares). Each execution appends a row to
+    left: the larger of the orders still missing divided by the rate at
+    which the worst field has been falling over the last \c window
+    iterations (least squares), and the iterations until the latest sample
+    of a changing monitor that lies off its window mean by more than its
+    tolerance has left the window (a lower bound: it assumes no new
+    excursion). Each execution appends a row to
     postProcessing/<name>/<startTime>/solutionChange.dat.
 
     The maxima are kept in the function object properties, so a restarted
@@ -65,6 +70,7 @@ Usage
 
         fields          (rho rhoU rhoE);
         orders          4;
+        reference       1e-2;      // optional: count the orders from it
         window          500;       // iterations
         progressInterval 500;      // iterations
         nStartUp        200;       // iterations before a stop is allowed
@@ -127,6 +133,9 @@ class solutionChange
         //- Orders of magnitude each field's change must fall
         scalar orders_;
 
+        //- Change the orders are counted from (<= 0: the run's largest)
+        scalar reference_;
+
         //- Iterations of the monitor and rate window
         label window_;
 
@@ -180,6 +189,10 @@ class solutionChange
         //- Whether every sample of a monitor lies within its tolerance of
         //  the window mean (and the window is full)
         bool steadyMonitor(const label monitori, const label iteration) const;
+
+        //- Iterations until a monitor can be steady if it makes no new
+        //  excursion (0: steady now)
+        label monitorSettling(const label monitori, const label iteration) const;
 
         //- Log one progress line
         void progressLine
