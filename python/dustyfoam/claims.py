@@ -180,8 +180,12 @@ def run_rebound(reading: Reading, seed: int, trials: int, out: Path) -> Path:
     """The rebound study of one reading and seed; its postProcessing/reboundStatistics."""
     case = out / "rebound" / f"{reading.speed:g}ms_{_rebound_tag(reading)}_s{seed}"
     result = case / "postProcessing" / "reboundStatistics"
-    if (result / "summary.csv").is_file() and (case / "done").is_file():
-        return result
+    inputs = sorted((f.name, f.read_text()) for f in (REBOUND_CASE / "system").iterdir() if f.is_file())
+    record = json.dumps({"trials": trials, "seed": seed, "speed": reading.speed, "rebound": reading.rebound,
+                         "system": inputs})
+    done = case / "done"
+    if (result / "summary.csv").is_file() and done.is_file() and done.read_text() == record:
+        return result  # run before with the same inputs
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(REBOUND_CASE / "system", case / "system")
@@ -193,7 +197,7 @@ def run_rebound(reading: Reading, seed: int, trials: int, out: Path) -> Path:
     with open(case / "log.reboundStatistics", "w") as log:
         subprocess.run(["reboundStatistics", "-nTrials", str(trials), "-seed", str(seed), "-threads", "1"],
                        cwd=case, env=env, check=True, stdout=log, stderr=subprocess.STDOUT)
-    (case / "done").write_text("")
+    done.write_text(record)
     return result
 
 
@@ -202,20 +206,14 @@ def _rebound_tag(reading: Reading) -> str:
 
 
 def run_cylinder(config: Config, reading: Reading, seed: int, parcels: int, gas: Path, out: Path) -> Path:
-    """One cylinder run (cached: a finished case is not run again)."""
+    """One cylinder run (a finished case of the same inputs is not run again)."""
     from dustyfoam import studies as S
 
     tag = "default" if not reading.rebound else _rebound_tag(reading)
     s = S.Scenario(f"{config.name}_{tag}_s{seed}", config.entries(reading), write_interval=WRITE_INTERVAL,
                    delta_t=S.COLLISION_DT if config.collisions else None, properties=S.seed_properties(seed))
     (out / "runs").mkdir(parents=True, exist_ok=True)
-    case = out / "runs" / s.name
-    if (case / "constant" / "cloudParameters").is_file():
-        from dustyfoam import dictedit
-
-        if dictedit.get_entry((case / "constant" / "cloudParameters").read_text(), "nParcels") != str(parcels):
-            shutil.rmtree(case)  # made with other parcels: run again
-    return S.run_scenario(s, gas, out / "runs", parcels)
+    return S.run_scenario(s, gas, out / "runs", parcels)  # reused only if run with the same inputs
 
 
 # --------------------------------------------------------------------------- #

@@ -67,11 +67,46 @@ def seed_properties(seed: int) -> dict[str, str]:
     return {"patchInflowCoeffs/seed": str(seed), "dsmcCoeffs/seed": str(seed)}
 
 
+SCENARIO_RECORD = "scenario.json"
+"""File in a scenario case's postProcessing/: what it was run with (see run_scenario)."""
+
+
+def scenario_record(s: Scenario, gas: Path, parcels: int) -> dict[str, object]:
+    """What a scenario's result depends on: its entries, the parcels, the gas
+    solution (its summary: level, iterations, answer) and the particle tutorial's inputs."""
+    import hashlib
+
+    gas_summary = gas / "postProcessing" / "gasSummary.json"
+    tutorial = hashlib.sha256()
+    for f in sorted(p for d in ("constant", "system") for p in (PARTICLES / d).rglob("*") if p.is_file()):
+        tutorial.update(str(f.relative_to(PARTICLES)).encode())
+        tutorial.update(f.read_bytes())
+    for f in sorted(PARTICLES.glob("All*")):
+        tutorial.update(f.name.encode())
+        tutorial.update(f.read_bytes())
+    return {
+        "entries": s.entries, "properties": s.properties, "end_time": s.end_time,
+        "write_interval": s.write_interval, "delta_t": s.delta_t, "parcels": parcels,
+        "gas": str(gas.resolve()),
+        "gas_summary": json.loads(gas_summary.read_text()) if gas_summary.is_file() else None,
+        "tutorial": tutorial.hexdigest()[:16],
+    }
+
+
 def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
-    """Copy the particle tutorial to ``out/<name>``, set the entries, run it."""
+    """Copy the particle tutorial to ``out/<name>``, set the entries, run it.
+
+    A finished case is reused only if it was run with the same record
+    (``postProcessing/scenario.json``: entries, parcels, gas solution and
+    tutorial inputs); otherwise it is run again, saying so.
+    """
     case = out / s.name
+    record = scenario_record(s, gas, parcels)
     if summary_complete(case):
-        return case  # done before
+        found = case / "postProcessing" / SCENARIO_RECORD
+        if found.is_file() and json.loads(found.read_text()) == json.loads(json.dumps(record)):
+            return case  # done before, with these inputs
+        print(f"{case}: run again: its inputs (entries, parcels, gas or tutorial) differ from the earlier run's")
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(
@@ -94,6 +129,7 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     start = time.perf_counter()
     _foam(["./Allrun", "-no-pictures"], case)
     (case / "postProcessing" / "wallTime.txt").write_text(f"{time.perf_counter() - start:.2f}\n")
+    (case / "postProcessing" / SCENARIO_RECORD).write_text(json.dumps(record, indent=2) + "\n")
     return case
 
 
