@@ -201,3 +201,93 @@ def test_bad_functions_are_refused(case: Path, text: str, named: str) -> None:
     proc = solver(case, "-checkInputs")
     assert proc.returncode != 0
     assert named in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-3000:]
+
+
+# --- the particle phase's fields (particlePhaseFields, after eq. 12)
+
+
+def _ascii_list(path: Path) -> list[str]:
+    """The entries of an ascii lagrangian field file, one string each (``N{v}``: N times v)."""
+    import re
+
+    text = path.read_text()
+    text = text[text.index("}", text.index("FoamFile")) + 1:]
+    uniform = re.search(r"^\s*(\d+)\s*\{(.*)\}\s*$", text, flags=re.M)
+    if uniform:
+        return [uniform.group(2).strip()] * int(uniform.group(1))
+    body = text[text.index("(") + 1: text.rindex(")")]
+    return [line.strip() for line in body.strip().splitlines() if line.strip()]
+
+
+def _vectors(path: Path) -> np.ndarray:
+    return np.array([[float(v) for v in e.strip("()").split()] for e in _ascii_list(path)])
+
+
+def _cells(path: Path) -> np.ndarray:
+    """The cell of every parcel: ``(x y z) celli`` in ``positions`` (ascii)."""
+    return np.array([int(e.split(")")[1].split()[0]) for e in _ascii_list(path)])
+
+
+def test_phase_fields_are_the_sums_of_the_parcels(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> None:
+    """n_p, alpha_p, w_p (mass-weighted), w_pNumber (eq. 12's number-weighted
+    <v_p>/n_p) and e_p of a polydisperse cloud in flight, recomputed per cell
+    from the written parcels; and the two velocities differ there."""
+    case = prepare(case_copy(CASE), coarse_gas_case,
+                   sizeDistribution="{ type lognormal; mostProbable 10e-6; sigma 1.728; minD 1e-7; maxD 1e-4; }")
+    set_entries(case, "system/controlDict", endTime="1e-4", writeInterval="1e-4", writeFormat="ascii",
+                writePrecision="15")
+    proc = solver(case)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    t = case / "0.0001"
+    lag = t / "lagrangian" / "cloud"
+    cells = _cells(lag / "positions")
+    U = _vectors(lag / "U")
+    n = np.array([float(v) for v in _ascii_list(lag / "nParticle")])
+    r = np.array([float(v) for v in _ascii_list(lag / "rEq")])
+    rho = np.array([float(v) for v in _ascii_list(lag / "rho")])
+    assert len(cells) > 100 and np.ptp(r) > 1e-6  # a polydisperse cloud in flight
+
+    vp = 4 / 3 * np.pi * r**3
+    m = rho * vp
+    run(["postProcess", "-func", "writeCellVolumes", "-time", "0.0001"], cwd=case)
+    V = P.read_internal_field(t / "V")
+    assert V is not None
+    occupied = np.unique(cells)
+    sums = {c: np.nonzero(cells == c)[0] for c in occupied}
+
+    def field(name: str) -> np.ndarray:
+        f = P.read_internal_field(t / name)
+        assert f is not None, name
+        return f
+
+    n_p, alpha_p, e_p = field("n_p"), field("alpha_p"), field("e_p")
+    w_p, w_pn = field("w_p"), field("w_pNumber")
+    differ = 0
+    for c, k in sums.items():
+        assert n_p[c] == pytest.approx(n[k].sum() / V[c], rel=1e-12)
+        assert alpha_p[c] == pytest.approx((n[k] * vp[k]).sum() / V[c], rel=1e-12)
+        wm = (n[k] * m[k]).sum()
+        mass_mean = (n[k, None] * m[k, None] * U[k]).sum(axis=0) / wm
+        number_mean = (n[k, None] * U[k]).sum(axis=0) / n[k].sum()
+        assert w_p[c] == pytest.approx(mass_mean, rel=1e-10, abs=1e-9)
+        assert w_pn[c] == pytest.approx(number_mean, rel=1e-10, abs=1e-9)
+        e = 0.5 * ((n[k] * m[k] * (U[k] ** 2).sum(axis=1)).sum() / wm - (mass_mean**2).sum())
+        assert e_p[c] == pytest.approx(max(e, 0.0), rel=1e-6, abs=1e-6 * (mass_mean**2).sum())
+        differ += int(np.abs(mass_mean - number_mean).max() > 1e-6 * np.abs(mass_mean).max())
+    assert differ > 0  # some cell holds particles of several sizes and speeds
+    empty = np.setdiff1d(np.arange(len(n_p)), occupied)
+    assert np.all(n_p[empty] == 0) and np.all(w_pn[empty] == 0)
+
+
+def test_restart_without_a_running_sum_is_refused(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> None:
+    """A restart time holding averaged samples but not every phaseSums* field
+    (e.g. from an earlier version) stops, naming the missing sum."""
+    case = prepare(case_copy(CASE), coarse_gas_case)
+    set_entries(case, "system/controlDict", endTime="0.0001")
+    assert solver(case).returncode == 0
+    (case / "0.0001" / "phaseSumsWU").unlink()
+    set_entries(case, "system/controlDict", endTime=END)
+    proc = solver(case)
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert "phaseSumsWU" in out and "PhaseSamples" in out

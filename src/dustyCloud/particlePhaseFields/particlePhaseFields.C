@@ -12,6 +12,7 @@ License
 
 #include "particlePhaseFields.H"
 #include "IOdictionary.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -53,6 +54,29 @@ Foam::tmp<Foam::volVectorField> Foam::particlePhaseFields::newVector
 }
 
 
+void Foam::particlePhaseFields::checkRestartSum
+(
+    const regIOobject& sum,
+    const word& typeName
+) const
+{
+    IOobject io(sum.name(), mesh_.time().timeName(), mesh_);
+    if (!io.typeHeaderOk<volScalarField>(false) && !io.typeHeaderOk<volVectorField>(false))
+    {
+        FatalErrorInFunction
+            << "particlePhaseFields of cloud " << cloudName_ << ": the restart"
+            << " time " << mesh_.time().timeName() << " holds "
+            << nSamples_ << " averaged samples (uniform/" << cloudName_
+            << "PhaseSamples) but not the running sum " << sum.name()
+            << " (" << typeName << "): written by an earlier version?"
+            << " Restart from a time that has every phaseSums* field, or"
+            << " start the averages anew (averagingStart after the restart"
+            << " time, and remove uniform/" << cloudName_ << "PhaseSamples)"
+            << exit(FatalError);
+    }
+}
+
+
 void Foam::particlePhaseFields::writeFields
 (
     const word& suffix,
@@ -61,6 +85,7 @@ void Foam::particlePhaseFields::writeFields
     const scalarField& wm,
     const scalarField& wmUU,
     const vectorField& wmU,
+    const vectorField& wU,
     const scalar nSamples
 ) const
 {
@@ -78,12 +103,17 @@ void Foam::particlePhaseFields::writeFields
     volScalarField np(make("n_p", dimless/dimVolume));
     volScalarField alphap(make("alpha_p", dimless));
     volScalarField ep(make("e_p", dimVelocity*dimVelocity));
-    volVectorField wp
-    (
-        IOobject("w_p" + suffix, t, mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
-        mesh_,
-        dimensioned<vector>(dimVelocity, Zero)
-    );
+    auto makeVector = [&](const word& n)
+    {
+        return volVectorField
+        (
+            IOobject(n + suffix, t, mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+            mesh_,
+            dimensioned<vector>(dimVelocity, Zero)
+        );
+    };
+    volVectorField wp(makeVector("w_p"));
+    volVectorField wpNumber(makeVector("w_pNumber"));
 
     const scalar scale = nSamples > 0 ? 1/nSamples : 0;
     const scalarField& V = mesh_.V();
@@ -91,6 +121,10 @@ void Foam::particlePhaseFields::writeFields
     {
         np[celli] = scale*w[celli]/V[celli];
         alphap[celli] = scale*wV[celli]/V[celli];
+        if (w[celli] > 0)
+        {
+            wpNumber[celli] = wU[celli]/w[celli];
+        }
         if (wm[celli] > 0)
         {
             wp[celli] = wmU[celli]/wm[celli];
@@ -102,6 +136,7 @@ void Foam::particlePhaseFields::writeFields
     np.write();
     alphap.write();
     wp.write();
+    wpNumber.write();
     ep.write();
 }
 
@@ -117,12 +152,19 @@ Foam::particlePhaseFields::particlePhaseFields
 :
     mesh_(mesh),
     cloudName_(cloudName),
-    averagingStart_(dict.getOrDefault<scalar>("averagingStart", 0)),
+    averagingStart_
+    (
+        readCheckedOrDefault
+        (
+            dict, "averagingStart", scalar(0), allowedScalars::nonNegative()
+        )
+    ),
     sumW_(newScalar("phaseSumsW", dimless)),
     sumWV_(newScalar("phaseSumsWV", dimVolume)),
     sumWM_(newScalar("phaseSumsWM", dimMass)),
     sumWMUU_(newScalar("phaseSumsWMUU", dimEnergy)),
     sumWMU_(newVector("phaseSumsWMU", dimMass*dimVelocity)),
+    sumWU_(newVector("phaseSumsWU", dimVelocity)),
     nSamples_(0)
 {
     IOdictionary samples
@@ -134,6 +176,19 @@ Foam::particlePhaseFields::particlePhaseFields
         )
     );
     nSamples_ = samples.getOrDefault<scalar>("nSamples", 0);
+
+    // A restart must find every running sum of the averages it continues
+    if (nSamples_ > 0)
+    {
+        for (const regIOobject* f : {&sumW_, &sumWV_, &sumWM_, &sumWMUU_})
+        {
+            checkRestartSum(*f, volScalarField::typeName);
+        }
+        for (const regIOobject* f : {&sumWMU_, &sumWU_})
+        {
+            checkRestartSum(*f, volVectorField::typeName);
+        }
+    }
 }
 
 

@@ -18,13 +18,17 @@ Description
         n_p = \frac{\sum w}{V}, \quad
         \alpha_p = \frac{\sum w V_p}{V}, \quad
         w_p = \frac{\sum w m v}{\sum w m}, \quad
+        w_{p,n} = \frac{\sum w v}{\sum w}, \quad
         e_p = \frac12\left(\frac{\sum w m |v|^2}{\sum w m} - |w_p|^2\right)
     \f]
     (w: real particles per parcel, V_p, m: volume and mass of one particle;
-    mass-weighted for polydisperse clouds; e_p per unit mass [J/kg]).
-    Written at write times as volFields n_p, alpha_p, w_p, e_p of the
-    current parcels, and as n_pMean, alpha_pMean, w_pMean, e_pMean averaged
-    over the steps since averagingStart. The running sums are written too
+    e_p per unit mass [J/kg]). Eq. 12 defines the hydrodynamic velocity as
+    the number-weighted mean <v_p>/n_p, written as w_pNumber; w_p is the
+    mass-weighted mean, about which e_p is taken. For a monosized cloud the
+    two are equal; for a polydisperse one w_p follows the large particles.
+    Written at write times as volFields n_p, alpha_p, w_p, w_pNumber, e_p of
+    the current parcels, and as n_pMean, ..., e_pMean averaged over the
+    steps since averagingStart. The running sums are written too
     (phaseSums*) so the averages survive a restart.
 
 Usage
@@ -64,12 +68,13 @@ class particlePhaseFields
 
         scalar averagingStart_;
 
-        //- Running sums since averagingStart: w, wV, wm, wm|v|^2; wm v
+        //- Running sums since averagingStart: w, wV, wm, wm|v|^2; wm v, w v
         volScalarField sumW_;
         volScalarField sumWV_;
         volScalarField sumWM_;
         volScalarField sumWMUU_;
         volVectorField sumWMU_;
+        volVectorField sumWU_;
 
         //- Number of steps summed
         scalar nSamples_;
@@ -89,8 +94,12 @@ class particlePhaseFields
             scalarField& wV,
             scalarField& wm,
             scalarField& wmUU,
-            vectorField& wmU
+            vectorField& wmU,
+            vectorField& wU
         );
+
+        //- Stop if a restart's running sum was not read
+        void checkRestartSum(const regIOobject& sum, const word& typeName) const;
 
         //- Fields from sums (scaled by 1/nSamples)
         void writeFields
@@ -101,6 +110,7 @@ class particlePhaseFields
             const scalarField& wm,
             const scalarField& wmUU,
             const vectorField& wmU,
+            const vectorField& wU,
             const scalar nSamples
         ) const;
 

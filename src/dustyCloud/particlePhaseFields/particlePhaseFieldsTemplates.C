@@ -23,7 +23,8 @@ void Foam::particlePhaseFields::accumulate
     scalarField& wV,
     scalarField& wm,
     scalarField& wmUU,
-    vectorField& wmU
+    vectorField& wmU,
+    vectorField& wU
 )
 {
     for (const typename CloudType::parcelType& p : cloud)
@@ -38,6 +39,7 @@ void Foam::particlePhaseFields::accumulate
         wm[celli] += n*m;
         wmUU[celli] += n*m*magSqr(p.U());
         wmU[celli] += n*m*p.U();
+        wU[celli] += n*p.U();
     }
 }
 
@@ -59,8 +61,9 @@ void Foam::particlePhaseFields::sample
     scalarField& wm = sumWM_.primitiveFieldRef();
     scalarField& wmUU = sumWMUU_.primitiveFieldRef();
     vectorField& wmU = sumWMU_.primitiveFieldRef();
+    vectorField& wU = sumWU_.primitiveFieldRef();
 
-    accumulate(cloud, w, wV, wm, wmUU, wmU);
+    accumulate(cloud, w, wV, wm, wmUU, wmU, wU);
     nSamples_ += 1;
 }
 
@@ -72,9 +75,9 @@ void Foam::particlePhaseFields::write(const CloudType& cloud) const
     const label nCells = mesh_.nCells();
     scalarField w(nCells, Zero), wV(nCells, Zero), wm(nCells, Zero);
     scalarField wmUU(nCells, Zero);
-    vectorField wmU(nCells, Zero);
-    accumulate(cloud, w, wV, wm, wmUU, wmU);
-    writeFields("", w, wV, wm, wmUU, wmU, 1);
+    vectorField wmU(nCells, Zero), wU(nCells, Zero);
+    accumulate(cloud, w, wV, wm, wmUU, wmU, wU);
+    writeFields("", w, wV, wm, wmUU, wmU, wU, 1);
 
     // Averages over the window
     writeFields
@@ -82,7 +85,7 @@ void Foam::particlePhaseFields::write(const CloudType& cloud) const
         "Mean",
         sumW_.primitiveField(), sumWV_.primitiveField(),
         sumWM_.primitiveField(), sumWMUU_.primitiveField(),
-        sumWMU_.primitiveField(), nSamples_
+        sumWMU_.primitiveField(), sumWU_.primitiveField(), nSamples_
     );
 
     // Running sums for a restart
@@ -92,8 +95,9 @@ void Foam::particlePhaseFields::write(const CloudType& cloud) const
         volScalarField g(IOobject(f->name(), t, mesh_), *f);
         g.write();
     }
+    for (const volVectorField* f : {&sumWMU_, &sumWU_})
     {
-        volVectorField g(IOobject(sumWMU_.name(), t, mesh_), sumWMU_);
+        volVectorField g(IOobject(f->name(), t, mesh_), *f);
         g.write();
     }
 
