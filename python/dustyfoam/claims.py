@@ -255,9 +255,7 @@ def cylinder_measures(case: Path) -> dict[str, float]:
     cached = case / "postProcessing" / "claims.json"
     if cached.is_file():
         return dict(json.loads(cached.read_text()))
-    import pyvista as pv
-
-    from dustyfoam.studies import energy_loss_incoming
+    from dustyfoam.studies import energy_loss_incoming, written_clouds
 
     radius = 0.5 * _case_number(case, "caseParameters", "D")
     v_inf = _case_number(case, "caseParameters", "Uinf")
@@ -269,25 +267,12 @@ def cylinder_measures(case: Path) -> dict[str, float]:
     t_tail = t_head + length / v_inf
     t_from = t_head + 0.3 * (t_tail - t_head)
 
-    foam = case / "case.foam"
-    foam.touch()
-    reader = pv.OpenFOAMReader(str(foam))
-    reader.disable_all_cell_arrays()
     reach: dict[tuple[int, int], float] = {}
     flight: dict[tuple[int, int], float] = {}
     spins: list[float] = []
     layer_mass: list[float] = []
     depths: list[float] = []
-    for t in reader.time_values:
-        if t <= 0:
-            continue
-        reader.set_active_time_value(t)
-        data = reader.read()
-        if "lagrangian" not in data.keys() or data["lagrangian"].n_blocks == 0:
-            continue
-        cloud = data["lagrangian"][0]
-        if cloud is None or cloud.n_points == 0:
-            continue
+    for t, cloud in written_clouds(case):
         pd = cloud.point_data
         hit = np.asarray(pd["nImpacts"]) > 0
         x = np.asarray(cloud.points)

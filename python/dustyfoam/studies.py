@@ -20,8 +20,10 @@ import math
 import shutil
 import subprocess
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -139,15 +141,15 @@ def _foam(args: list[str], cwd: Path) -> None:
         raise RuntimeError(f"{' '.join(args)} failed in {cwd}:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
 
 
-def upstream_reach(case: Path, radius: float = 0.01) -> np.ndarray:
-    """Per rebounded parcel, its largest distance upstream of the cylinder's
-    front (x = -R) over the written times [m]."""
+def written_clouds(case: Path) -> Iterator[tuple[float, Any]]:
+    """The written times after 0 with parcels, and the cloud at each (pyvista
+    PolyData with the parcels' fields as point data); no gas fields are read."""
     import pyvista as pv
 
     foam = case / "case.foam"
     foam.touch()
     reader = pv.OpenFOAMReader(str(foam))
-    reach: dict[tuple[int, int], float] = {}
+    reader.disable_all_cell_arrays()
     for t in reader.time_values:
         if t <= 0:
             continue
@@ -158,6 +160,14 @@ def upstream_reach(case: Path, radius: float = 0.01) -> np.ndarray:
         cloud = data["lagrangian"][0]
         if cloud is None or cloud.n_points == 0:
             continue
+        yield float(t), cloud
+
+
+def upstream_reach(case: Path, radius: float = 0.01) -> np.ndarray:
+    """Per rebounded parcel, its largest distance upstream of the cylinder's
+    front (x = -R) over the written times [m]."""
+    reach: dict[tuple[int, int], float] = {}
+    for _, cloud in written_clouds(case):
         imp = np.asarray(cloud.point_data["nImpacts"])
         ids = np.asarray(cloud.point_data["origId"])
         procs = np.asarray(cloud.point_data["origProcId"])
