@@ -682,11 +682,14 @@ def _wanted(r: Reading) -> tuple[str, ...]:
 
 
 def gas_level(gas: Path) -> dict[str, object]:
+    from dustyfoam.gascase import STUDIES_LEVEL
+
     summary = gas / "postProcessing" / "gasSummary.json"
     data = json.loads(summary.read_text()) if summary.is_file() else {}
-    return {"level": data.get("level", "unknown"), "cells": data.get("cells"),
-            "note": "the coarse level until the gas-resolution study names the level to use"
-            if data.get("level", "coarse") == "coarse" else ""}
+    level = data.get("level", "unknown")
+    return {"level": level, "cells": data.get("cells"),
+            "note": "" if level == STUDIES_LEVEL else
+            f"not the studies' level ({STUDIES_LEVEL}, chosen by python -m dustyfoam.gaslevels)"}
 
 
 def write_table(rows: list[Row], meta: dict[str, object], out: Path, pictures: dict[str, str]) -> None:
@@ -779,7 +782,9 @@ def markdown(records: list[dict[str, object]], meta: dict[str, object], pictures
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m dustyfoam.claims", description=__doc__.splitlines()[0])
-    parser.add_argument("--gas", type=Path, default=CYLINDER / "gas")
+    parser.add_argument("--gas", type=Path, default=None,
+                        help="a converged gas case (default: the cache's case of the studies' level, "
+                             "dustyfoam.gascase.STUDIES_LEVEL, run there once if missing)")
     parser.add_argument("--out", type=Path, default=CYLINDER / "studies")
     parser.add_argument("--seeds", type=int, default=4, help="independent seeds (default 4)")
     parser.add_argument("--parcels-scale", type=float, default=1.0,
@@ -789,6 +794,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--readings", nargs="*", default=list(READINGS), choices=list(READINGS))
     parser.add_argument("--no-pictures", action="store_true")
     args = parser.parse_args(argv)
+    if args.gas is None:
+        from dustyfoam.gascase import STUDIES_LEVEL, converged_case
+
+        args.gas = converged_case(STUDIES_LEVEL)
     start, load0 = time.perf_counter(), os.getloadavg()[0]
     out = args.out.resolve()
     out.mkdir(parents=True, exist_ok=True)

@@ -167,6 +167,23 @@ def ensure_gas_case(
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
+STUDIES_LEVEL = "medium"
+"""The gas level of the particle studies (``Allrun-figures``, ``python -m
+dustyfoam studies``): the coarsest level whose particle results agree with
+the finest level's within their statistical error or 2 %
+(``python -m dustyfoam.gaslevels``; gas README, "The particles on each level")."""
+
+
+def converged_case(level: str, tutorial: Path = GAS_TUTORIAL) -> Path:
+    """A converged cache entry of ``level``, serial or parallel; run if there is
+    neither (the paper level on 2 ranks)."""
+    for parallel in (False, True):
+        found = cached_case(level, parallel, False, tutorial)
+        if found is not None:
+            return found
+    return ensure_gas_case(level, parallel=level == "paper", tutorial=tutorial)
+
+
 def sequencing_source(level: str, parallel: bool = False, tutorial: Path = GAS_TUTORIAL) -> Path:
     """Converged case of the level that starts ``level``: a cached one of either flavour, else run."""
     check_level(level)

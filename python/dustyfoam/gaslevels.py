@@ -72,17 +72,6 @@ class Configuration:
 CONFIGURATIONS = tuple(Configuration(s, d) for s in ("sphere", "prism") for d in (1.0, 10.0))
 
 
-def converged_gas(level: str) -> Path:
-    """The cache's converged gas case of a level (serial or parallel; run if missing)."""
-    from dustyfoam.gascase import cached_case, ensure_gas_case
-
-    for parallel in (False, True):
-        found = cached_case(level, parallel)
-        if found is not None:
-            return found
-    return ensure_gas_case(level, parallel=level == "paper")
-
-
 def run_measures(config: Configuration, level: str, seed: int, gas: Path, parcels: int, out: Path) -> dict[str, float]:
     """Run (or reuse) one case and return its measures."""
     from dustyfoam import studies as S
@@ -212,7 +201,9 @@ def run(levels: list[str], seeds: int, parcels: int, out: Path, jobs: int) -> di
     from dustyfoam.claims import gas_level
 
     out.mkdir(parents=True, exist_ok=True)
-    gases = {level: converged_gas(level) for level in levels}
+    from dustyfoam.gascase import converged_case
+
+    gases = {level: converged_case(level) for level in levels}
     tasks = [(c, lv, k) for lv in levels for c in CONFIGURATIONS for k in range(1, seeds + 1)]
     start = time.perf_counter()
     with ThreadPoolExecutor(max_workers=jobs) as pool:

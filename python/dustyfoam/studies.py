@@ -373,8 +373,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The command line of ``python -m dustyfoam studies``."""
     parser.add_argument("studies", nargs="*", default=list(STUDIES), metavar="STUDY",
                         help=f"studies to run (default: all): {', '.join(STUDIES)}")
-    parser.add_argument("--gas", type=Path, default=PARTICLES.parent / "gas",
-                        help="the converged gas case to freeze (default: tutorials/cylinderM3/gas)")
+    parser.add_argument("--gas", type=Path, default=None,
+                        help="the converged gas case to freeze (default: the cache's case of the "
+                             "studies' level, dustyfoam.gascase.STUDIES_LEVEL)")
     parser.add_argument("--out", type=Path, default=PARTICLES.parent / "studies",
                         help="folder of the scenario cases, PNGs and <study>.json"
                              " (default: tutorials/cylinderM3/studies)")
@@ -390,6 +391,10 @@ def run(args: argparse.Namespace) -> int:
     if unknown:
         print(f"unknown study {', '.join(unknown)}; the studies are:\n{study_list()}")
         return 2
+    if args.gas is None:
+        from dustyfoam.gascase import STUDIES_LEVEL, converged_case
+
+        args.gas = converged_case(STUDIES_LEVEL)
     gas = args.gas.resolve()
     if not time_dirs(gas)[1:]:
         raise SystemExit(f"no gas solution in {gas}: run its Allrun first")
