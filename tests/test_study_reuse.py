@@ -98,3 +98,14 @@ def test_rebound_study_reused_only_for_the_same_trials(tmp_path: Path, monkeypat
     C.run_rebound(reading, 1, 2000, tmp_path)
     assert len(calls) == 2
     assert "2000" in calls[-1]
+
+
+def test_a_rebuilt_solver_runs_again(tmp_path: Path, runs: list[Path], monkeypatch: pytest.MonkeyPatch) -> None:
+    gas = _gas(tmp_path / "gas", 940)
+    s = S.Scenario("spheres", {})
+    S.run_scenario(s, gas, tmp_path / "runs", 40)
+    monkeypatch.setattr(S, "build_fingerprint", lambda: "another build")
+    S.run_scenario(s, gas, tmp_path / "runs", 40)
+    assert len(runs) == 2
+    S.run_scenario(s, gas, tmp_path / "runs", 40)
+    assert len(runs) == 2

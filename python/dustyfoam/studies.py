@@ -92,15 +92,32 @@ def scenario_record(s: Scenario, gas: Path, parcels: int) -> dict[str, object]:
         "gas": str(gas.resolve()),
         "gas_summary": json.loads(gas_summary.read_text()) if gas_summary.is_file() else None,
         "tutorial": tutorial.hexdigest()[:16],
+        "build": build_fingerprint(),
     }
+
+
+def build_fingerprint() -> str:
+    """Hash of the particle solver and the project's libraries it loads (a
+    rebuilt model gives other results: the runs made before are not reused)."""
+    import hashlib
+    import os
+
+    h = hashlib.sha256()
+    files = [Path(os.environ.get("FOAM_USER_APPBIN", "")) / "dustyParcelFoam"]
+    files += sorted(Path(os.environ.get("FOAM_USER_LIBBIN", "")).glob("*.so"))
+    for f in files:
+        if f.is_file():
+            h.update(f.name.encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:16]
 
 
 def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     """Copy the particle tutorial to ``out/<name>``, set the entries, run it.
 
     A finished case is reused only if it was run with the same record
-    (``postProcessing/scenario.json``: entries, parcels, gas solution and
-    tutorial inputs); otherwise it is run again, saying so.
+    (``postProcessing/scenario.json``: entries, parcels, gas solution,
+    tutorial inputs and build); otherwise it is run again, saying so.
     """
     case = out / s.name
     record = scenario_record(s, gas, parcels)
@@ -108,7 +125,7 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
         found = case / "postProcessing" / SCENARIO_RECORD
         if found.is_file() and json.loads(found.read_text()) == json.loads(json.dumps(record)):
             return case  # done before, with these inputs
-        print(f"{case}: run again: its inputs (entries, parcels, gas or tutorial) differ from the earlier run's")
+        print(f"{case}: run again: its inputs (entries, parcels, gas, tutorial or build) differ from the earlier run's")
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(
