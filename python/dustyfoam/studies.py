@@ -61,6 +61,10 @@ class Scenario:
     properties: dict[str, str] = field(default_factory=dict)
     """Entries of ``constant/cloudProperties``, e.g. the random streams
     ``patchInflowCoeffs/seed`` and ``dsmcCoeffs/seed``."""
+    functions_off: tuple[str, ...] = ()
+    """Cloud functions of ``constant/cloudProperties`` (``cloudFunctions/<name>``)
+    the run leaves out, e.g. ``phaseFields``, whose volume fields at every
+    written time are ~70 MB on the paper mesh."""
 
 
 def seed_properties(seed: int) -> dict[str, str]:
@@ -87,7 +91,8 @@ def scenario_record(s: Scenario, gas: Path, parcels: int) -> dict[str, object]:
         tutorial.update(f.name.encode())
         tutorial.update(f.read_bytes())
     return {
-        "entries": s.entries, "properties": s.properties, "end_time": s.end_time,
+        "entries": s.entries, "properties": s.properties, "functions_off": list(s.functions_off),
+        "end_time": s.end_time,
         "write_interval": s.write_interval, "delta_t": s.delta_t, "parcels": parcels,
         "gas": str(gas.resolve()),
         "gas_summary": json.loads(gas_summary.read_text()) if gas_summary.is_file() else None,
@@ -138,6 +143,8 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     dictedit.set_entries(case, "constant/cloudParameters", list(entries.items()))
     if s.properties:
         dictedit.set_entries(case, "constant/cloudProperties", list(s.properties.items()))
+    for name in s.functions_off:
+        _foam(["foamDictionary", "constant/cloudProperties", "-entry", f"cloudFunctions/{name}", "-remove"], case)
     if s.end_time is not None:
         _foam(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", f"{s.end_time}"], case)
     if s.delta_t is not None:
