@@ -229,6 +229,63 @@ inline bool leftForGood
 }
 
 
+//- The longest step (up to dtMax) over which the gap cannot fall below
+//  thr: gap(t) >= z + Vn t - h(d0 + t d0') - B/2 t^2 =: g(t), h the
+//  support function (convex, positively homogeneous), d0' = d0 x Omega
+//  and B >= Rb |d''| (the sink's curvature bound): each point x has
+//  x.d(t) <= x.(d0 + t d0') + B/2 t^2.  g is concave, so it stays above
+//  thr up to the step if it is there at its end, and the chords of g lie
+//  below it: their crossings of thr are safe (regula falsi from the left)
+inline scalar safeStep
+(
+    const particleShape& shape,
+    const flightState& s,
+    const scalar gap,
+    const scalar Vn,
+    const vector& invJm,
+    const scalar thr,
+    const scalar dtMax,
+    const scalar B
+)
+{
+    const vector d0(-s.nb);
+    const vector dd0(d0 ^ cmul(invJm, s.Lb));
+    const bool sphere = shape.type() == particleShape::shapeType::sphere;
+    auto g = [&](const scalar t)
+    {
+        const vector d(d0 + t*dd0);
+        return
+            s.z + Vn*t - 0.5*B*t*t
+          - (sphere ? shape.a()*mag(d) : shape.supportDistance(d));
+    };
+    const scalar g0 = gap - thr;
+    if (!(g0 > 0))
+    {
+        return 0;
+    }
+    scalar hi = dtMax;
+    scalar gHi = g(hi) - thr;
+    if (gHi >= 0)
+    {
+        return hi;
+    }
+    scalar lo = 0, gLo = g0;
+    for (label iter = 0; iter < 2; ++iter)
+    {
+        const scalar t = lo + (hi - lo)*gLo/(gLo - gHi);
+        const scalar gt = g(t) - thr;
+        if (gt < 0)
+        {
+            // Round-off: the chord's crossing is safe by concavity
+            break;
+        }
+        lo = t;
+        gLo = gt;
+    }
+    return lo;
+}
+
+
 //- Locate a touch within the step of length dt from s0 that ended below
 //  the wall (f = gap - target < 0 at its end): Newton on the step length
 //  (the gap's rate is the lowest point's normal velocity), safeguarded by
@@ -708,6 +765,22 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
     scalar omegaMax = maxAngularSpeed(s.Lb, invJm);
 
+    // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb, has
+    // |d''| <= |Omega|^2 + |dOmega/dt| <= omegaMax^2 (1 + kappa/sqrt(3))
+    // (Euler's equations: dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k),
+    // with a margin for the discrete rotation of a step
+    scalar kappa = 0;
+    for (direction i = 0; i < 3; ++i)
+    {
+        kappa = max
+        (
+            kappa,
+            mag(Jm[(i + 1) % 3] - Jm[(i + 2) % 3])*invJm[i]
+        );
+    }
+    const scalar sinkCurvature = 1.25*(1 + kappa/Foam::sqrt(3.0));
+    const scalar dtMaxBound = GREAT;
+
     for (;;)
     {
         const scalar gap = s.z - shape.supportDistance(-s.nb);
@@ -762,14 +835,28 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         }
         ++result.nFlightSteps;
 
-        const scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
-        const flightState s0(s);
-        advance(s, dt, invJm, n, V);
-
         // A touch is located at a gap in [floor - eps, floor - eps/2],
         // floor = min(gap, 0): below the current gap, so a lowest point
         // that is leaving the wall is never found again
         const scalar floor = min(gap, 0);
+
+        scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
+        if (omegaMax > 0)
+        {
+            dt = max
+            (
+                dt,
+                safeStep
+                (
+                    shape, s, gap, Vn, invJm, floor - eps,
+                    min(maxStepAngle_/omegaMax, dtMaxBound),
+                    sinkCurvature*sqr(omegaMax)*Rb
+                )
+            );
+        }
+        const flightState s0(s);
+        advance(s, dt, invJm, n, V);
+
         const scalar gapNew = s.z - shape.supportDistance(-s.nb);
         if (gapNew < floor - eps)
         {
