@@ -210,6 +210,21 @@ REFERENCE_BEFORE_SPEEDUP: dict[str, dict[str, object]] = {
 }
 
 
+def _merge_sphere_normal_bins(stats: dict[str, dict[str, object]]) -> dict[str, dict[str, object]]:
+    """The sphere at alpha1 = 90 deg rebounds at alpha2 = 90 deg exactly, on the edge
+    between the alpha2 bins 80-90 and 90-100 deg: its split between them is round-off
+    (57/43 in the reference, from the random orientations of the general code; all in
+    one bin with the closed form the sampler uses for spheres).  Both bins merged."""
+    out = dict(stats)
+    if "90/sphere" in out:
+        row = dict(out["90/sphere"])
+        a2 = list(row["alpha2"])  # type: ignore[call-overload]
+        a2[8], a2[9] = a2[8] + a2[9], 0.0
+        row["alpha2"] = a2
+        out["90/sphere"] = row
+    return out
+
+
 def test_statistics_agree_with_the_kernel_before_the_speedup(case: Path) -> None:
     """Means within 5 standard errors, contacts and alpha2 distributions by the
     two-sample chi-square test (p >= 1e-6), at 100 000 trials per shape."""
@@ -217,7 +232,8 @@ def test_statistics_agree_with_the_kernel_before_the_speedup(case: Path) -> None
     _set(case, "indicatrix3D", "false")
     _set(case, "blockSize", "16384")
     _run(case, "-nTrials", "100000", "-seed", "2026")
-    failures, worst = rebound.compare_statistics(REFERENCE_BEFORE_SPEEDUP, rebound.run_statistics(_out(case)))
+    failures, worst = rebound.compare_statistics(
+        _merge_sphere_normal_bins(REFERENCE_BEFORE_SPEEDUP), _merge_sphere_normal_bins(rebound.run_statistics(_out(case))))
     assert not failures, "\n".join(failures)
     assert worst["z"] > 0.1 and worst["p"] < 0.9  # a real comparison (not identical data)
 

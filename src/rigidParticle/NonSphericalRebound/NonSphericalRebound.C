@@ -84,6 +84,8 @@ struct flightState
 {
     vector nb;          // wall normal in the body frame
     vector Lb;          // angular momentum per unit mass, body frame
+    vector Lw;          // the same in the world frame (constant in flight)
+    scalar twoE;        // 2 x rotational energy per unit mass, Lb.J^-1 Lb
     quaternion q;       // body-to-world orientation
     scalar z;           // height of the centre above the wall
     scalar t;           // time since the first touch
@@ -94,7 +96,7 @@ struct flightState
 //  equations, Cayley rotation of the orientation (exactly conserves the
 //  kinetic energy and the world angular momentum), translation at the
 //  constant world velocity V
-inline void advance
+inline void advanceMidPoint
 (
     flightState& s,
     const scalar dt,
@@ -140,6 +142,97 @@ inline void advance
     s.t += dt;
     s.displacement += dt*V;
 }
+
+//- Right-hand side of the torque-free motion for the Runge-Kutta stages:
+//  Euler's equations dL/dt = L x J^-1 L and q' = 1/2 q (0, J^-1 L), in
+//  plain scalars (L: 3, q: w, x, y, z)
+inline void freeRate
+(
+    const scalar L[3],
+    const scalar q[4],
+    const vector& invJm,
+    scalar dL[3],
+    scalar dq[4]
+)
+{
+    const scalar ox = invJm.x()*L[0];
+    const scalar oy = invJm.y()*L[1];
+    const scalar oz = invJm.z()*L[2];
+    dL[0] = L[1]*oz - L[2]*oy;
+    dL[1] = L[2]*ox - L[0]*oz;
+    dL[2] = L[0]*oy - L[1]*ox;
+    dq[0] = -0.5*(q[1]*ox + q[2]*oy + q[3]*oz);
+    dq[1] = 0.5*(q[0]*ox + q[2]*oz - q[3]*oy);
+    dq[2] = 0.5*(q[0]*oy + q[3]*ox - q[1]*oz);
+    dq[3] = 0.5*(q[0]*oz + q[1]*oy - q[2]*ox);
+}
+
+//- Advance torque-free flight by dt: the classical fourth-order
+//  Runge-Kutta method for Euler's equations and the orientation
+//  q' = 1/2 q (0, Omega); then q normalised, the body-frame angular
+//  momentum taken as R^T Lw from the constant world one Lw (conserved
+//  exactly), and q turned in the body frame by the small rotation along
+//  Lb x Omega that brings the rotational energy back to its value
+//  (projection onto the invariant, which keeps the fourth order; Newton
+//  steps to round-off).  Translation at the constant world velocity V
+inline void advance
+(
+    flightState& s,
+    const scalar dt,
+    const vector& invJm,
+    const vector& n,
+    const vector& V
+)
+{
+    const scalar L0[3] = {s.Lb.x(), s.Lb.y(), s.Lb.z()};
+    const scalar q0[4] = {s.q.w(), s.q.v().x(), s.q.v().y(), s.q.v().z()};
+    scalar L[3], q[4], kL[3], kq[4], sL[3], sq[4];
+
+    const scalar h2 = 0.5*dt;
+    freeRate(L0, q0, invJm, kL, kq);
+    for (int i = 0; i < 3; ++i) { sL[i] = kL[i]; L[i] = L0[i] + h2*kL[i]; }
+    for (int i = 0; i < 4; ++i) { sq[i] = kq[i]; q[i] = q0[i] + h2*kq[i]; }
+    freeRate(L, q, invJm, kL, kq);
+    for (int i = 0; i < 3; ++i) { sL[i] += 2*kL[i]; L[i] = L0[i] + h2*kL[i]; }
+    for (int i = 0; i < 4; ++i) { sq[i] += 2*kq[i]; q[i] = q0[i] + h2*kq[i]; }
+    freeRate(L, q, invJm, kL, kq);
+    for (int i = 0; i < 3; ++i) { L[i] = L0[i] + dt*kL[i]; }
+    for (int i = 0; i < 4; ++i) { sq[i] += 2*kq[i]; q[i] = q0[i] + dt*kq[i]; }
+    freeRate(L, q, invJm, kL, kq);
+    const scalar h6 = dt/6;
+    for (int i = 0; i < 4; ++i) { q[i] = q0[i] + h6*(sq[i] + kq[i]); }
+    const scalar norm =
+        1/Foam::sqrt(q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3]);
+
+    quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
+    vector Lb(invRotate(qn, s.Lw));
+    for (label iter = 0; iter < 4; ++iter)
+    {
+        const vector Omega(cmul(invJm, Lb));
+        const scalar e = (Lb & Omega) - s.twoE;
+        const vector g(Lb ^ Omega);
+        const scalar g2 = magSqr(g);
+        if (mag(e) <= 1e-15*s.twoE || g2 <= VSMALL*s.twoE*s.twoE)
+        {
+            break;
+        }
+        // Lb' = Lb - delta x Lb changes 2E by -2 delta.(Lb x Omega)
+        const vector halfDelta((0.25*e/g2)*g);
+        const scalar cNorm = 1/Foam::sqrt(1 + magSqr(halfDelta));
+        const quaternion c(cNorm, cNorm*halfDelta);
+        qn = qn*c;
+        Lb = invRotate(c, Lb);
+    }
+    s.q = qn;
+    s.Lb = Lb;
+    s.nb = invRotate(s.q, n);
+
+    const scalar Vn = n & V;
+    s.z += Vn*dt;
+    s.t += dt;
+    s.displacement += dt*V;
+}
+
 
 //- Largest |Omega| = |J^-1 L| the torque-free motion can reach: the
 //  maximum of sum_i y_i/J_i^2 over y_i = L_i^2 >= 0 with the conserved
@@ -221,50 +314,80 @@ inline bool leftForGood
     {
         return true;
     }
-    const scalar phiMin = std::acos(c);
+    // The minimum at phiMin = acos(c) after phiMin - phi0 = asin(y),
+    // y = sin(phiMin - phi0); asin(y) >= y + y^3/6 for y in [0, 1] gives a
+    // lower bound of the centre's rise there without inverse functions
+    // (short of it by about 3/40 y^5: slightly conservative)
+    const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
+    const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        s.z + Vn*(phiMin - std::asin(sinPhi0))/omegaMax
-      - Rb*Foam::sqrt(1 - sqr(c))
-     >= 0;
+        s.z + Vn*(y*(1 + y*y/6))/omegaMax - Rb*sinPhiMin >= 0;
 }
 
 
-//- The longest step (up to dtMax) over which the gap cannot fall below
-//  thr: gap(t) >= z + Vn t - h(d0 + t d0') - B/2 t^2 =: g(t), h the
-//  support function (convex, positively homogeneous), d0' = d0 x Omega
-//  and B >= Rb |d''| (the sink's curvature bound): each point x has
-//  x.d(t) <= x.(d0 + t d0') + B/2 t^2.  g is concave, so it stays above
-//  thr up to the step if it is there at its end, and the chords of g lie
-//  below it: their crossings of thr are safe (regula falsi from the left)
-inline scalar safeStep
-(
-    const particleShape& shape,
-    const flightState& s,
-    const scalar gap,
-    const scalar Vn,
-    const vector& invJm,
-    const scalar thr,
-    const scalar dtMax,
-    const scalar B
-)
+//- Lower bound of the gap over the coming flight:
+//    gap(t) >= z + Vn t - h(d0 + t d0') - B/2 t^2 =: g(t),
+//  h the support function (convex, positively homogeneous), d0 = -nb,
+//  d0' = d0 x Omega and B >= Rb |d''| (the sink's curvature bound): each
+//  point x of the body has x.d(t) <= x.(d0 + t d0') + B/2 t^2.  g is
+//  concave: above a level at both ends of an interval, it is above it
+//  throughout, and its chords lie below it
+struct gapBound
 {
-    const vector d0(-s.nb);
-    const vector dd0(d0 ^ cmul(invJm, s.Lb));
-    const bool sphere = shape.type() == particleShape::shapeType::sphere;
-    auto g = [&](const scalar t)
+    const particleShape& shape;
+    const bool sphere;
+    const vector d0;
+    const vector dd0;
+    const scalar z, Vn, B;
+
+    gapBound
+    (
+        const particleShape& shape,
+        const flightState& s,
+        const scalar Vn,
+        const vector& invJm,
+        const scalar B
+    )
+    :
+        shape(shape),
+        sphere(shape.type() == particleShape::shapeType::sphere),
+        d0(-s.nb),
+        dd0(d0 ^ cmul(invJm, s.Lb)),
+        z(s.z),
+        Vn(Vn),
+        B(B)
+    {}
+
+    scalar operator()(const scalar t) const
     {
         const vector d(d0 + t*dd0);
         return
-            s.z + Vn*t - 0.5*B*t*t
+            z + Vn*t - 0.5*B*t*t
           - (sphere ? shape.a()*mag(d) : shape.supportDistance(d));
-    };
+    }
+};
+
+
+//- The longest step (up to dtMax) over which the lower bound g of the gap
+//  (gapBound) cannot fall below thr: g(dtMax) if it is above thr, else
+//  the crossings of thr by chords of g (safe by concavity: regula falsi
+//  from the left)
+inline scalar safeStep
+(
+    const gapBound& g,
+    const scalar gap,
+    const scalar thr,
+    const scalar dtMax,
+    const scalar gHi0
+)
+{
     const scalar g0 = gap - thr;
     if (!(g0 > 0))
     {
         return 0;
     }
     scalar hi = dtMax;
-    scalar gHi = g(hi) - thr;
+    scalar gHi = gHi0 - thr;
     if (gHi >= 0)
     {
         return hi;
@@ -754,6 +877,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     s.q = orientation.normalized();
     s.nb = invRotate(s.q, n);
     s.Lb = cmul(Jm, invRotate(s.q, omega));
+    s.Lw = rotate(s.q, s.Lb);
+    s.twoE = s.Lb & cmul(invJm, s.Lb);
     s.z = shape.supportDistance(-s.nb);
     s.t = 0;
     s.displacement = Zero;
@@ -779,7 +904,6 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         );
     }
     const scalar sinkCurvature = 1.25*(1 + kappa/Foam::sqrt(3.0));
-    const scalar dtMaxBound = GREAT;
 
     for (;;)
     {
@@ -806,6 +930,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
                 omegaMax = maxAngularSpeed(s.Lb, invJm);
+                s.Lw = rotate(s.q, s.Lb);
+                s.twoE = s.Lb & cmul(invJm, s.Lb);
 
                 if (result.nContacts >= maxContacts_)
                 {
@@ -817,10 +943,30 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         }
 
         const scalar Vn = n & V;
+
+        // The lower bound of the gap over the longest step
+        const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
+        const gapBound g(shape, s, Vn, invJm, sinkCurvature*sqr(omegaMax)*Rb);
+        const scalar gMax = g(dtMax);
+
         if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
         {
             result.separated = true;
             break;
+        }
+        if (Vn > 0 && gap >= 0 && gMax > 0)
+        {
+            // Looking ahead: no touch over [0, dtMax] (g concave and
+            // positive at both ends), and none after it by the bound of
+            // leftForGood from the lowest point's largest possible sink at
+            // dtMax: separated for good now
+            flightState sMax(s);
+            sMax.z += Vn*dtMax;
+            if (leftForGood(sMax, gMax, Vn, V, omegaMax, Rb))
+            {
+                result.separated = true;
+                break;
+            }
         }
         if (Vn <= 0 && omegaMax*Rb <= VSMALL)
         {
@@ -843,16 +989,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
         if (omegaMax > 0)
         {
-            dt = max
-            (
-                dt,
-                safeStep
-                (
-                    shape, s, gap, Vn, invJm, floor - eps,
-                    min(maxStepAngle_/omegaMax, dtMaxBound),
-                    sinkCurvature*sqr(omegaMax)*Rb
-                )
-            );
+            dt = max(dt, safeStep(g, gap, floor - eps, dtMax, gMax));
         }
         const flightState s0(s);
         advance(s, dt, invJm, n, V);

@@ -132,6 +132,40 @@ inline Foam::label Foam::reboundSampler::velocityBin(const scalar x) const
 }
 
 
+bool Foam::reboundSampler::sphereRebound
+(
+    const particleShape& shape,
+    vector& U,
+    vector& omega,
+    reboundResult& r
+) const
+{
+    const vector n(0, 1, 0);
+    const scalar Jm = shape.inertiaPerMass().x();
+    const scalar mass = shape.mass(rho_);
+    const vector U0(U), omega0(omega);
+    if
+    (
+        !model_.reboundSphere(shape.a(), U, omega, n)
+     || !((U & n) > 0)
+    )
+    {
+        // Not one contact and away: the general code decides
+        U = U0;
+        omega = omega0;
+        return false;
+    }
+    r = reboundResult();
+    r.nContacts = 1;
+    r.maxIterations = 1;
+    r.separated = true;
+    r.converged = true;
+    r.kineticEnergyBefore = 0.5*mass*(magSqr(U0) + Jm*magSqr(omega0));
+    r.kineticEnergyAfter = 0.5*mass*(magSqr(U) + Jm*magSqr(omega));
+    return true;
+}
+
+
 void Foam::reboundSampler::sampleBlock
 (
     const label blockI,
@@ -152,13 +186,27 @@ void Foam::reboundSampler::sampleBlock
     const vector n(0, 1, 0);
     const scalar dAngle = pi/nAngleBins;
 
+    const bool sphere = type == particleShape::shapeType::sphere;
+
     for (label trial = 0; trial < nHere; ++trial)
     {
         const particleShape shape(population_.sample(type, rnd));
-        quaternion q(uniformRandomOrientation(rnd));
         vector U(U0);
         vector omega(omega_);
-        const reboundResult r = model_.rebound(shape, rho_, U, omega, q, n);
+        reboundResult r;
+        if (sphere && sphereRebound(shape, U, omega, r))
+        {
+            // A sphere's rebound does not depend on its orientation: the
+            // closed form (the general code's result to ~1e-15,
+            // tests/unit/Test-rigidParticle), no orientation drawn
+        }
+        else
+        {
+            quaternion q(uniformRandomOrientation(rnd));
+            U = U0;
+            omega = omega_;
+            r = model_.rebound(shape, rho_, U, omega, q, n);
+        }
 
         const scalar magU = mag(U);
         const scalar Vr = magU/speed_;

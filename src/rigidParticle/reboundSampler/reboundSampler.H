@@ -20,7 +20,11 @@ Description
     particles with a uniformly random orientation
     (Foam::uniformRandomOrientation) and shape ratios drawn from the
     population, all with the same impact speed |V_p^-| and angular
-    velocity Omega_p^-.
+    velocity Omega_p^-.  A sphere, whose rebound does not depend on its
+    orientation, rebounds by the closed form
+    NonSphericalRebound::reboundSphere (one contact; the general code's
+    result to ~1e-15, tests/unit/Test-rigidParticle) and draws no
+    orientation.
 
     Impact frame (doc/model-readings.md sect. 6, Fig. 6): Y the wall normal
     (into the gas), X the incident velocity's forward tangential direction
@@ -201,6 +205,18 @@ private:
 
         //- The trials of one block into its sums and the run's histograms
         void sampleBlock(const label blockI, sums& b, histograms& h) const;
+
+        //- The rebound of a sphere in closed form
+        //  (NonSphericalRebound::reboundSphere) into U, omega and r; false
+        //  (U, omega unchanged) unless it is one contact that leaves the
+        //  wall, which the general code then handles
+        bool sphereRebound
+        (
+            const particleShape& shape,
+            vector& U,
+            vector& omega,
+            reboundResult& r
+        ) const;
 
         //- Weights of the shapes in a row: the shape, or the fractions
         std::vector<scalar> rowWeights(const label row) const;
