@@ -410,10 +410,14 @@ inline scalar safeStep
 
 
 //- Locate a touch within the step of length dt from s0 that ended below
-//  the wall (f = gap - target < 0 at its end): Newton on the step length
-//  (the gap's rate is the lowest point's normal velocity), safeguarded by
-//  the bracket [lo, hi] with a bisection where Newton leaves it.  Leaves
-//  s at the touch; returns the number of steps taken
+//  the wall (f = gap - target < 0 at its end): first guess the root of
+//  the cubic Hermite interpolant of the height of the lowest point at the
+//  step's end, x, over the step (values and rates of z + x.nb at both
+//  ends: smooth, where the gap has kinks when the lowest vertex changes),
+//  then Newton on the step length (the gap's rate is the lowest point's
+//  normal velocity), safeguarded by the bracket [lo, hi] with a bisection
+//  where Newton leaves it.  Leaves s at the touch; returns the number of
+//  steps taken
 label locateTouch
 (
     const particleShape& shape,
@@ -432,18 +436,38 @@ label locateTouch
     label nSteps = 0;
     scalar lo = 0, hi = dt;
     scalar tau = dt;
+    {
+        const vector x(shape.supportPoint(-s.nb));
+        const scalar f1 = f;
+        const scalar r1 = dt*(Vn + (x & (s.nb ^ cmul(invJm, s.Lb))));
+        const scalar f0 = s0.z + (x & s0.nb) - target;
+        const scalar r0 = dt*(Vn + (x & (s0.nb ^ cmul(invJm, s0.Lb))));
+        if (f0 > 0)
+        {
+            // p(u) = f0 + r0 u + c2 u^2 + c3 u^3 on u = tau/dt in [0, 1]
+            const scalar c2 = 3*(f1 - f0) - 2*r0 - r1;
+            const scalar c3 = 2*(f0 - f1) + r0 + r1;
+            scalar u = f0/(f0 - f1);
+            for (label iter = 0; iter < 3; ++iter)
+            {
+                const scalar p = f0 + u*(r0 + u*(c2 + u*c3));
+                const scalar dp = r0 + u*(2*c2 + 3*u*c3);
+                const scalar next = (dp < 0) ? u - p/dp : -1;
+                if (!(next > 0 && next < 1))
+                {
+                    break;
+                }
+                u = next;
+            }
+            tau = u*dt;
+        }
+        else
+        {
+            tau = 0.5*dt;
+        }
+    }
     for (label iter = 0; iter < 100; ++iter)
     {
-        const vector Omega(cmul(invJm, s.Lb));
-        const vector x(shape.supportPoint(-s.nb));
-        const scalar rate = Vn + (x & (s.nb ^ Omega));
-
-        scalar next = (rate < 0) ? tau - f/rate : -1;
-        if (!(next > lo && next < hi))
-        {
-            next = 0.5*(lo + hi);
-        }
-        tau = next;
         s = s0;
         advance(s, tau, invJm, n, V);
         ++nSteps;
@@ -460,6 +484,16 @@ label locateTouch
         {
             hi = tau;
         }
+
+        const vector Omega(cmul(invJm, s.Lb));
+        const vector x(shape.supportPoint(-s.nb));
+        const scalar rate = Vn + (x & (s.nb ^ Omega));
+        scalar next = (rate < 0) ? tau - f/rate : -1;
+        if (!(next > lo && next < hi))
+        {
+            next = 0.5*(lo + hi);
+        }
+        tau = next;
     }
     return nSteps;
 }
