@@ -66,27 +66,42 @@ Description
     torque-free motion can reach with its conserved |L| and rotational
     energy, at most |L|/J_min), so sigma <= Rb sin(phi0 + omega_max t),
     sigma0 = Rb sin(phi0), and the test is that the centre's rise
-    V_n t stays above that bound.  Free flight is integrated
-    with the implicit mid-point rule for the body-frame angular momentum
-    L_b (Euler's equations dL_b/dt = L_b x J^-1 L_b) and the Cayley
-    rotation of the orientation, which together conserve the world
-    angular momentum and the kinetic energy exactly (to the tolerance of
-    the mid-point iteration, ~1e-15), and the body's height above the wall
-    is followed with steps no longer than the time the lowest point needs
-    to reach the wall at the largest rate it can have (conservative
-    advancement: |V_n| plus 1.2 |Omega| (at most omega_max) times the
-    bounding radius), but at
-    least the time to move minStepFraction of the bounding radius at that
-    rate and at most maxStepAngle of rotation; a penetration deeper than
-    contactTolerance times the bounding radius at the end of a step is
-    located by Newton's method on the step length (bracketed), and the
-    impulse is applied there.  A touch that dips in and out of the wall
-    within one minimum step (depth below ~minStepFraction^2/8 of the
-    bounding radius, grazing) can be missed; the final state is always
-    outside the wall and moving away (or reported as not separated).
-    minStepFraction 0.02 instead of 0.1 changes the means by ~2e-5 and
-    the mean number of contacts by 0.03%.  The number of contacts is
-    reported.
+    V_n t stays above that bound; it is also tried from the end of the
+    longest step (below), with the largest sink the gap bound allows
+    there, so the rebound can end without that step.
+
+    Free flight is integrated with the classical fourth-order Runge-Kutta
+    method for Euler's equations dL_b/dt = L_b x J^-1 L_b and the
+    orientation q' = 1/2 q (0, Omega); then q is normalised, the body-frame
+    angular momentum is taken as R^T L_w from the constant world one
+    (conserved exactly), and q is turned in the body frame by the small
+    rotation along L_b x Omega that brings the rotational energy back to
+    its value (projection onto the invariant, which keeps the fourth
+    order; Newton steps to round-off, ~1e-15).  The body's height above
+    the wall is followed with the longest of: (i) the time the lowest
+    point needs to reach the wall at the largest rate it can have
+    (conservative advancement: |V_n| plus 1.2 |Omega| (at most omega_max)
+    times the bounding radius); (ii) the time to move minStepFraction of
+    the bounding radius at that rate; (iii) the longest step, up to
+    maxStepAngle/omega_max, over which the concave lower bound of the gap
+        g(t) = z + V_n t - h(d0 + t d0') - B/2 t^2
+    (h the support function, d0 = -n_b, d0' = d0 x Omega, B = 1.25
+    omega_max^2 (1 + kappa/sqrt(3)) Rb bounds Rb |d''| by Euler's
+    equations, kappa = max |J_j - J_k|/J_i) stays above the touch level
+    (chords of g, safe by concavity); (i) and (ii) at most
+    maxStepAngle/min(omega_max, 1.2 |Omega|).  A penetration deeper than contactTolerance times
+    the bounding radius at the end of a step is located by Newton's
+    method on the step length (bracketed), from the root of the cubic
+    Hermite interpolant of the height of the step's final lowest point,
+    and the impulse is applied there.  A touch that dips in and out of
+    the wall within one minimum step (depth below ~minStepFraction^2/8 of
+    the bounding radius, grazing) can be missed; the final state is
+    always outside the wall and moving away (or reported as not
+    separated).  Against a fine reference (minStepFraction 0.005,
+    maxStepAngle 0.02, contactTolerance 1e-9: benchmarks/README.md,
+    section Rebound) the defaults shift the mean v of the ellipsoid at
+    30 deg by -1.2e-6 (the mid-point rule before: -2.8e-5).  The number of
+    contacts is reported.
 
     Frames and orientation: U, omega and wallNormal are in the world
     frame; the quaternion q maps body to world coordinates
@@ -234,9 +249,10 @@ private:
             bool& converged
         ) const;
 
-        //- Free-flight step: no longer than the lowest point needs to
-        //  reach the wall (conservative advancement), within [dtMin,
-        //  dtMax] (see Description).  Lb: angular momentum per unit mass
+        //- Free-flight step of conservative advancement: no longer than
+        //  the lowest point needs to reach the wall, within [dtMin, dtMax]
+        //  (see Description; rebound() takes the longer of it and the step
+        //  of the gap's lower bound).  Lb: angular momentum per unit mass
         //  (body frame), gap: height of the lowest point, Vn: normal
         //  velocity of the centre, omegaMax: the largest |Omega| of the
         //  torque-free motion, Rb: bounding radius

@@ -10,6 +10,7 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 Function
     Foam::uniformRandomOrientation
+    Foam::uniformRandomOrientationMarsaglia
 
 Description
     A rotation drawn uniformly on SO(3) (Haar measure) as a unit quaternion,
@@ -20,6 +21,14 @@ Description
     Used for the random, equiprobable orientation of every trial (paper
     section 3) and for non-spherical parcels at injection.  The quaternion
     maps body to world coordinates (quaternion::R(), quaternion::transform).
+
+    uniformRandomOrientationMarsaglia draws the same distribution (uniform
+    on the unit 3-sphere of quaternions) by Marsaglia's method ("Choosing a
+    point from the surface of a sphere", Ann. Math. Stat. 43, 1972): two
+    points (x1, y1), (x2, y2) uniform in the unit disc by rejection
+    (4/pi x 4 = 5.1 draws on average), s_i = x_i^2 + y_i^2,
+        q = (x1, y1, x2 f, y2 f),  f = sqrt((1 - s1)/s2),
+    without trigonometric functions (the Monte Carlo of reboundSampler).
 
 SourceFiles
     randomOrientation.C
@@ -39,6 +48,9 @@ namespace Foam
 
 //- A unit quaternion uniformly distributed on SO(3); three draws of rnd
 quaternion uniformRandomOrientation(Random& rnd);
+
+//- The same distribution by Marsaglia's method; about 5.1 draws of rnd
+quaternion uniformRandomOrientationMarsaglia(Random& rnd);
 
 } // End namespace Foam
 

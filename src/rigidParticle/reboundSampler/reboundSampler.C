@@ -202,7 +202,7 @@ void Foam::reboundSampler::sampleBlock
         }
         else
         {
-            quaternion q(uniformRandomOrientation(rnd));
+            quaternion q(uniformRandomOrientationMarsaglia(rnd));
             U = U0;
             omega = omega_;
             r = model_.rebound(shape, rho_, U, omega, q, n);

@@ -18,7 +18,7 @@ Description
     impact angle alpha1 and each shape of a Foam::particleShapePopulation,
     nTrials rebounds through Foam::NonSphericalRebound (eqs. 1-5) of
     particles with a uniformly random orientation
-    (Foam::uniformRandomOrientation) and shape ratios drawn from the
+    (Foam::uniformRandomOrientationMarsaglia) and shape ratios drawn from the
     population, all with the same impact speed |V_p^-| and angular
     velocity Omega_p^-.  A sphere, whose rebound does not depend on its
     orientation, rebounds by the closed form

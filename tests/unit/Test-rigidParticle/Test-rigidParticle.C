@@ -839,6 +839,31 @@ static void checkPopulationAndOrientation(Random& rnd)
         worstConvention < 1e-14,
         "quaternion convention: q.R() & x == q.transform(x)"
     );
+
+    // Marsaglia's method (the sampler's): unit, E[R] = 0, E[R_ij^2] = 1/3
+    {
+        tensor meanM(Zero), meanM2(Zero);
+        scalar worstNorm = 0;
+        for (label i = 0; i < nSample; ++i)
+        {
+            const quaternion q(uniformRandomOrientationMarsaglia(rnd));
+            worstNorm = max(worstNorm, mag(magSqr(q.w()) + magSqr(q.v()) - 1));
+            const tensor R(q.R());
+            meanM += R/nSample;
+            meanM2 += cmptMultiply(R, R)/nSample;
+        }
+        scalar worstSecond = 0;
+        for (direction k = 0; k < tensor::nComponents; ++k)
+        {
+            worstSecond = max(worstSecond, mag(meanM2[k] - 1.0/3.0));
+        }
+        check
+        (
+            worstNorm < 1e-14 && mag(meanM) < 0.01 && worstSecond < 0.01,
+            "uniform random orientation (Marsaglia): unit, |E[R]| = "
+          + str(mag(meanM)) + ", max |E[R_ij^2] - 1/3| = " + str(worstSecond)
+        );
+    }
 }
 
 
