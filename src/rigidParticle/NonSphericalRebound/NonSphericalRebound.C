@@ -216,8 +216,15 @@ inline void advance
         {
             break;
         }
-        // Lb' = Lb - delta x Lb changes 2E by -2 delta.(Lb x Omega)
+        // Lb' = Lb - delta x Lb changes 2E by -2 delta.(Lb x Omega); a
+        // correction far beyond the method's error (about 1e-6 rad at
+        // maxStepAngle 0.25; near a steady spin about a principal axis,
+        // where Lb x Omega vanishes) is not made
         const vector halfDelta((0.25*e/g2)*g);
+        if (magSqr(halfDelta) > 1e-6)
+        {
+            break;
+        }
         const scalar cNorm = 1/Foam::sqrt(1 + magSqr(halfDelta));
         const quaternion c(cNorm, cNorm*halfDelta);
         qn = qn*c;
