@@ -985,16 +985,16 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         const scalar Vn = n & V;
 
-        // The lower bound of the gap over the longest step
-        const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
-        const gapBound g(shape, s, Vn, invJm, sinkCurvature*sqr(omegaMax)*Rb);
-        const scalar gMax = g(dtMax);
-
         if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
         {
             result.separated = true;
             break;
         }
+
+        // The lower bound of the gap over the longest step
+        const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
+        const gapBound g(shape, s, Vn, invJm, sinkCurvature*sqr(omegaMax)*Rb);
+        const scalar gMax = g(dtMax);
         if (Vn > 0 && gap >= 0 && gMax > 0)
         {
             // Looking ahead: no touch over [0, dtMax] (g concave and
