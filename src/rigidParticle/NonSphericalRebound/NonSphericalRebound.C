@@ -201,8 +201,14 @@ inline void advance
     freeRate(L, q, invJm, kL, kq);
     const scalar h6 = dt/6;
     for (int i = 0; i < 4; ++i) { q[i] = q0[i] + h6*(sq[i] + kq[i]); }
+    // |q|^2 = 1 + eps, eps ~ (|Omega| dt)^6/1000: 1/sqrt(1 + eps) by its
+    // series to round-off for |eps| <= 1e-4 (error 35/128 eps^4)
+    const scalar eps =
+        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
     const scalar norm =
-        1/Foam::sqrt(q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3]);
+        mag(eps) <= 1e-4
+      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
+      : 1/Foam::sqrt(1 + eps);
 
     quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
     vector Lb(invRotate(qn, s.Lw));
@@ -225,7 +231,9 @@ inline void advance
         {
             break;
         }
-        const scalar cNorm = 1/Foam::sqrt(1 + magSqr(halfDelta));
+        // 1/sqrt(1 + x) = 1 - x/2 + 3/8 x^2 to round-off for x <= 1e-6
+        const scalar x = magSqr(halfDelta);
+        const scalar cNorm = 1 + x*(-0.5 + 0.375*x);
         const quaternion c(cNorm, cNorm*halfDelta);
         qn = qn*c;
         Lb = invRotate(c, Lb);
