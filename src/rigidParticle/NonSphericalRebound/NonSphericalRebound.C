@@ -43,7 +43,7 @@ using namespace Foam;
 //  its speed counts as not approaching (guards a_n = 0 against looping)
 constexpr scalar approachTolerance = 1e-10;
 
-//- Relative tolerance of the implicit mid-point iteration of free flight
+//- Relative tolerance of the energy projection of a free-flight step
 constexpr scalar flightTolerance = 1e-15;
 
 //- Component-wise product
@@ -91,57 +91,6 @@ struct flightState
     scalar t;           // time since the first touch
     vector displacement;
 };
-
-//- Advance torque-free flight by dt: implicit mid-point for Euler's
-//  equations, Cayley rotation of the orientation (exactly conserves the
-//  kinetic energy and the world angular momentum), translation at the
-//  constant world velocity V
-inline void advanceMidPoint
-(
-    flightState& s,
-    const scalar dt,
-    const vector& invJm,
-    const vector& n,
-    const vector& V
-)
-{
-    const vector& L = s.Lb;
-    const scalar tolSqr = sqr(flightTolerance)*magSqr(L);
-
-    // Predictor of L_mid, the root of L_mid = L + h f(L_mid), h = dt/2,
-    // f(L) = L x J^-1 L: its expansion L + h f + h^2 f'f + O(h^3)
-    // (f'f = d^2L/dt^2; the Taylor series of L(t + h) has h^2/2 there)
-    const vector Omega(cmul(invJm, L));
-    const vector dLdt(L ^ Omega);
-    const vector d2Ldt2((dLdt ^ Omega) + (L ^ cmul(invJm, dLdt)));
-    vector Lmid(L + (0.5*dt)*dLdt + (0.25*dt*dt)*d2Ldt2);
-    for (label iter = 0; iter < 50; ++iter)
-    {
-        const vector Lnext(L + (0.5*dt)*(Lmid ^ cmul(invJm, Lmid)));
-        const scalar diffSqr = magSqr(Lnext - Lmid);
-        Lmid = Lnext;
-        if (diffSqr <= tolSqr)
-        {
-            break;
-        }
-    }
-
-    // Cayley transform of dt*[Omega_mid]x as a unit quaternion
-    const vector halfRotation((0.5*dt)*cmul(invJm, Lmid));
-    const scalar norm = 1/Foam::sqrt(1 + magSqr(halfRotation));
-    const quaternion c(norm, norm*halfRotation);
-
-    s.Lb = invRotate(c, L);
-    // Products of unit quaternions stay unit to round-off; rebound()
-    // normalises once at the end
-    s.q = s.q*c;
-    s.nb = invRotate(s.q, n);
-
-    const scalar Vn = n & V;
-    s.z += Vn*dt;
-    s.t += dt;
-    s.displacement += dt*V;
-}
 
 //- Right-hand side of the torque-free motion for the Runge-Kutta stages:
 //  Euler's equations dL/dt = L x J^-1 L and q' = 1/2 q (0, J^-1 L), in
@@ -218,7 +167,7 @@ inline void advance
         const scalar e = (Lb & Omega) - s.twoE;
         const vector g(Lb ^ Omega);
         const scalar g2 = magSqr(g);
-        if (mag(e) <= 1e-15*s.twoE || g2 <= VSMALL*s.twoE*s.twoE)
+        if (mag(e) <= flightTolerance*s.twoE || g2 <= VSMALL*s.twoE*s.twoE)
         {
             break;
         }

@@ -89,8 +89,9 @@ Description
     omega_max^2 (1 + kappa/sqrt(3)) Rb bounds Rb |d''| by Euler's
     equations, kappa = max |J_j - J_k|/J_i) stays above the touch level
     (chords of g, safe by concavity); (i) and (ii) at most
-    maxStepAngle/min(omega_max, 1.2 |Omega|).  A penetration deeper than contactTolerance times
-    the bounding radius at the end of a step is located by Newton's
+    maxStepAngle/min(omega_max, 1.2 |Omega|).  A penetration deeper than
+    contactTolerance times the bounding radius at the end of a step is
+    located by Newton's
     method on the step length (bracketed), from the root of the cubic
     Hermite interpolant of the height of the step's final lowest point,
     and the impulse is applied there.  A touch that dips in and out of
