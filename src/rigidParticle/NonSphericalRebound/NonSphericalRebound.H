@@ -91,10 +91,9 @@ Description
     (chords of g, safe by concavity); (i) and (ii) at most
     maxStepAngle/min(omega_max, 1.2 |Omega|).  A penetration deeper than
     contactTolerance times the bounding radius at the end of a step is
-    located by Newton's
-    method on the step length (bracketed), from the root of the cubic
-    Hermite interpolant of the height of the step's final lowest point,
-    and the impulse is applied there.  A touch that dips in and out of
+    located by Newton's method on the step length (bracketed), from the
+    root of the cubic Hermite interpolant of the height of the step's
+    final lowest point, and the impulse is applied there.  A touch that dips in and out of
     the wall within one minimum step (depth below ~minStepFraction^2/8 of
     the bounding radius, grazing) can be missed; the final state is
     always outside the wall and moving away (or reported as not
