@@ -43,7 +43,7 @@ using namespace Foam;
 //  its speed counts as not approaching (guards a_n = 0 against looping)
 constexpr scalar approachTolerance = 1e-10;
 
-//- Relative tolerance of the implicit mid-point iteration of free flight
+//- Relative tolerance of the energy projection of a free-flight step
 constexpr scalar flightTolerance = 1e-15;
 
 //- Component-wise product
@@ -84,16 +84,46 @@ struct flightState
 {
     vector nb;          // wall normal in the body frame
     vector Lb;          // angular momentum per unit mass, body frame
+    vector Lw;          // the same in the world frame (constant in flight)
+    scalar twoE;        // 2 x rotational energy per unit mass, Lb.J^-1 Lb
     quaternion q;       // body-to-world orientation
     scalar z;           // height of the centre above the wall
     scalar t;           // time since the first touch
     vector displacement;
 };
 
-//- Advance torque-free flight by dt: implicit mid-point for Euler's
-//  equations, Cayley rotation of the orientation (exactly conserves the
-//  kinetic energy and the world angular momentum), translation at the
-//  constant world velocity V
+//- Right-hand side of the torque-free motion for the Runge-Kutta stages:
+//  Euler's equations dL/dt = L x J^-1 L and q' = 1/2 q (0, J^-1 L), in
+//  plain scalars (L: 3, q: w, x, y, z)
+inline void freeRate
+(
+    const scalar L[3],
+    const scalar q[4],
+    const vector& invJm,
+    scalar dL[3],
+    scalar dq[4]
+)
+{
+    const scalar ox = invJm.x()*L[0];
+    const scalar oy = invJm.y()*L[1];
+    const scalar oz = invJm.z()*L[2];
+    dL[0] = L[1]*oz - L[2]*oy;
+    dL[1] = L[2]*ox - L[0]*oz;
+    dL[2] = L[0]*oy - L[1]*ox;
+    dq[0] = -0.5*(q[1]*ox + q[2]*oy + q[3]*oz);
+    dq[1] = 0.5*(q[0]*ox + q[2]*oz - q[3]*oy);
+    dq[2] = 0.5*(q[0]*oy + q[3]*ox - q[1]*oz);
+    dq[3] = 0.5*(q[0]*oz + q[1]*oy - q[2]*ox);
+}
+
+//- Advance torque-free flight by dt: the classical fourth-order
+//  Runge-Kutta method for Euler's equations and the orientation
+//  q' = 1/2 q (0, Omega); then q normalised, the body-frame angular
+//  momentum taken as R^T Lw from the constant world one Lw (conserved
+//  exactly), and q turned in the body frame by the small rotation along
+//  Lb x Omega that brings the rotational energy back to its value
+//  (projection onto the invariant, which keeps the fourth order; Newton
+//  steps to round-off).  Translation at the constant world velocity V
 inline void advance
 (
     flightState& s,
@@ -103,36 +133,62 @@ inline void advance
     const vector& V
 )
 {
-    const vector& L = s.Lb;
-    const scalar tolSqr = sqr(flightTolerance)*magSqr(L);
+    const scalar L0[3] = {s.Lb.x(), s.Lb.y(), s.Lb.z()};
+    const scalar q0[4] = {s.q.w(), s.q.v().x(), s.q.v().y(), s.q.v().z()};
+    scalar L[3], q[4], kL[3], kq[4], sL[3], sq[4];
 
-    // Predictor of L_mid, the root of L_mid = L + h f(L_mid), h = dt/2,
-    // f(L) = L x J^-1 L: its expansion L + h f + h^2 f'f + O(h^3)
-    // (f'f = d^2L/dt^2; the Taylor series of L(t + h) has h^2/2 there)
-    const vector Omega(cmul(invJm, L));
-    const vector dLdt(L ^ Omega);
-    const vector d2Ldt2((dLdt ^ Omega) + (L ^ cmul(invJm, dLdt)));
-    vector Lmid(L + (0.5*dt)*dLdt + (0.25*dt*dt)*d2Ldt2);
-    for (label iter = 0; iter < 50; ++iter)
+    const scalar h2 = 0.5*dt;
+    freeRate(L0, q0, invJm, kL, kq);
+    for (int i = 0; i < 3; ++i) { sL[i] = kL[i]; L[i] = L0[i] + h2*kL[i]; }
+    for (int i = 0; i < 4; ++i) { sq[i] = kq[i]; q[i] = q0[i] + h2*kq[i]; }
+    freeRate(L, q, invJm, kL, kq);
+    for (int i = 0; i < 3; ++i) { sL[i] += 2*kL[i]; L[i] = L0[i] + h2*kL[i]; }
+    for (int i = 0; i < 4; ++i) { sq[i] += 2*kq[i]; q[i] = q0[i] + h2*kq[i]; }
+    freeRate(L, q, invJm, kL, kq);
+    for (int i = 0; i < 3; ++i) { L[i] = L0[i] + dt*kL[i]; }
+    for (int i = 0; i < 4; ++i) { sq[i] += 2*kq[i]; q[i] = q0[i] + dt*kq[i]; }
+    freeRate(L, q, invJm, kL, kq);
+    const scalar h6 = dt/6;
+    for (int i = 0; i < 4; ++i) { q[i] = q0[i] + h6*(sq[i] + kq[i]); }
+    // |q|^2 = 1 + eps, eps ~ (|Omega| dt)^6/1000: 1/sqrt(1 + eps) by its
+    // series to round-off for |eps| <= 1e-4 (error 35/128 eps^4)
+    const scalar eps =
+        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
+    const scalar norm =
+        mag(eps) <= 1e-4
+      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
+      : 1/Foam::sqrt(1 + eps);
+
+    quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
+    vector Lb(invRotate(qn, s.Lw));
+    for (label iter = 0; iter < 4; ++iter)
     {
-        const vector Lnext(L + (0.5*dt)*(Lmid ^ cmul(invJm, Lmid)));
-        const scalar diffSqr = magSqr(Lnext - Lmid);
-        Lmid = Lnext;
-        if (diffSqr <= tolSqr)
+        const vector Omega(cmul(invJm, Lb));
+        const scalar e = (Lb & Omega) - s.twoE;
+        const vector g(Lb ^ Omega);
+        const scalar g2 = magSqr(g);
+        if (mag(e) <= flightTolerance*s.twoE || g2 <= VSMALL*s.twoE*s.twoE)
         {
             break;
         }
+        // Lb' = Lb - delta x Lb changes 2E by -2 delta.(Lb x Omega); a
+        // correction far beyond the method's error (about 1e-6 rad at
+        // maxStepAngle 0.25; near a steady spin about a principal axis,
+        // where Lb x Omega vanishes) is not made
+        const vector halfDelta((0.25*e/g2)*g);
+        if (magSqr(halfDelta) > 1e-6)
+        {
+            break;
+        }
+        // 1/sqrt(1 + x) = 1 - x/2 + 3/8 x^2 to round-off for x <= 1e-6
+        const scalar x = magSqr(halfDelta);
+        const scalar cNorm = 1 + x*(-0.5 + 0.375*x);
+        const quaternion c(cNorm, cNorm*halfDelta);
+        qn = qn*c;
+        Lb = invRotate(c, Lb);
     }
-
-    // Cayley transform of dt*[Omega_mid]x as a unit quaternion
-    const vector halfRotation((0.5*dt)*cmul(invJm, Lmid));
-    const scalar norm = 1/Foam::sqrt(1 + magSqr(halfRotation));
-    const quaternion c(norm, norm*halfRotation);
-
-    s.Lb = invRotate(c, L);
-    // Products of unit quaternions stay unit to round-off; rebound()
-    // normalises once at the end
-    s.q = s.q*c;
+    s.q = qn;
+    s.Lb = Lb;
     s.nb = invRotate(s.q, n);
 
     const scalar Vn = n & V;
@@ -140,6 +196,7 @@ inline void advance
     s.t += dt;
     s.displacement += dt*V;
 }
+
 
 //- Largest |Omega| = |J^-1 L| the torque-free motion can reach: the
 //  maximum of sum_i y_i/J_i^2 over y_i = L_i^2 >= 0 with the conserved
@@ -221,19 +278,110 @@ inline bool leftForGood
     {
         return true;
     }
-    const scalar phiMin = std::acos(c);
+    // The minimum at phiMin = acos(c) after phiMin - phi0 = asin(y),
+    // y = sin(phiMin - phi0); asin(y) >= y + y^3/6 for y in [0, 1] gives a
+    // lower bound of the centre's rise there without inverse functions
+    // (short of it by about 3/40 y^5: slightly conservative)
+    const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
+    const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        s.z + Vn*(phiMin - std::asin(sinPhi0))/omegaMax
-      - Rb*Foam::sqrt(1 - sqr(c))
-     >= 0;
+        s.z + Vn*(y*(1 + y*y/6))/omegaMax - Rb*sinPhiMin >= 0;
+}
+
+
+//- Lower bound of the gap over the coming flight:
+//    gap(t) >= z + Vn t - h(d0 + t d0') - B/2 t^2 =: g(t),
+//  h the support function (convex, positively homogeneous), d0 = -nb,
+//  d0' = d0 x Omega and B >= Rb |d''| (the sink's curvature bound): each
+//  point x of the body has x.d(t) <= x.(d0 + t d0') + B/2 t^2.  g is
+//  concave: above a level at both ends of an interval, it is above it
+//  throughout, and its chords lie below it
+struct gapBound
+{
+    const particleShape& shape;
+    const bool sphere;
+    const vector d0;
+    const vector dd0;
+    const scalar z, Vn, B;
+
+    gapBound
+    (
+        const particleShape& shape,
+        const flightState& s,
+        const scalar Vn,
+        const vector& invJm,
+        const scalar B
+    )
+    :
+        shape(shape),
+        sphere(shape.type() == particleShape::shapeType::sphere),
+        d0(-s.nb),
+        dd0(d0 ^ cmul(invJm, s.Lb)),
+        z(s.z),
+        Vn(Vn),
+        B(B)
+    {}
+
+    scalar operator()(const scalar t) const
+    {
+        const vector d(d0 + t*dd0);
+        return
+            z + Vn*t - 0.5*B*t*t
+          - (sphere ? shape.a()*mag(d) : shape.supportDistance(d));
+    }
+};
+
+
+//- The longest step (up to dtMax) over which the lower bound g of the gap
+//  (gapBound) cannot fall below thr: g(dtMax) if it is above thr, else
+//  the crossings of thr by chords of g (safe by concavity: regula falsi
+//  from the left)
+inline scalar safeStep
+(
+    const gapBound& g,
+    const scalar gap,
+    const scalar thr,
+    const scalar dtMax,
+    const scalar gHi0
+)
+{
+    const scalar g0 = gap - thr;
+    if (!(g0 > 0))
+    {
+        return 0;
+    }
+    scalar hi = dtMax;
+    scalar gHi = gHi0 - thr;
+    if (gHi >= 0)
+    {
+        return hi;
+    }
+    scalar lo = 0, gLo = g0;
+    for (label iter = 0; iter < 2; ++iter)
+    {
+        const scalar t = lo + (hi - lo)*gLo/(gLo - gHi);
+        const scalar gt = g(t) - thr;
+        if (gt < 0)
+        {
+            // Round-off: the chord's crossing is safe by concavity
+            break;
+        }
+        lo = t;
+        gLo = gt;
+    }
+    return lo;
 }
 
 
 //- Locate a touch within the step of length dt from s0 that ended below
-//  the wall (f = gap - target < 0 at its end): Newton on the step length
-//  (the gap's rate is the lowest point's normal velocity), safeguarded by
-//  the bracket [lo, hi] with a bisection where Newton leaves it.  Leaves
-//  s at the touch; returns the number of steps taken
+//  the wall (f = gap - target < 0 at its end): first guess the root of
+//  the cubic Hermite interpolant of the height of the lowest point at the
+//  step's end, x, over the step (values and rates of z + x.nb at both
+//  ends: smooth, where the gap has kinks when the lowest vertex changes),
+//  then Newton on the step length (the gap's rate is the lowest point's
+//  normal velocity), safeguarded by the bracket [lo, hi] with a bisection
+//  where Newton leaves it.  Leaves s at the touch; returns the number of
+//  steps taken
 label locateTouch
 (
     const particleShape& shape,
@@ -252,18 +400,38 @@ label locateTouch
     label nSteps = 0;
     scalar lo = 0, hi = dt;
     scalar tau = dt;
+    {
+        const vector x(shape.supportPoint(-s.nb));
+        const scalar f1 = f;
+        const scalar r1 = dt*(Vn + (x & (s.nb ^ cmul(invJm, s.Lb))));
+        const scalar f0 = s0.z + (x & s0.nb) - target;
+        const scalar r0 = dt*(Vn + (x & (s0.nb ^ cmul(invJm, s0.Lb))));
+        if (f0 > 0)
+        {
+            // p(u) = f0 + r0 u + c2 u^2 + c3 u^3 on u = tau/dt in [0, 1]
+            const scalar c2 = 3*(f1 - f0) - 2*r0 - r1;
+            const scalar c3 = 2*(f0 - f1) + r0 + r1;
+            scalar u = f0/(f0 - f1);
+            for (label iter = 0; iter < 3; ++iter)
+            {
+                const scalar p = f0 + u*(r0 + u*(c2 + u*c3));
+                const scalar dp = r0 + u*(2*c2 + 3*u*c3);
+                const scalar next = (dp < 0) ? u - p/dp : -1;
+                if (!(next > 0 && next < 1))
+                {
+                    break;
+                }
+                u = next;
+            }
+            tau = u*dt;
+        }
+        else
+        {
+            tau = 0.5*dt;
+        }
+    }
     for (label iter = 0; iter < 100; ++iter)
     {
-        const vector Omega(cmul(invJm, s.Lb));
-        const vector x(shape.supportPoint(-s.nb));
-        const scalar rate = Vn + (x & (s.nb ^ Omega));
-
-        scalar next = (rate < 0) ? tau - f/rate : -1;
-        if (!(next > lo && next < hi))
-        {
-            next = 0.5*(lo + hi);
-        }
-        tau = next;
         s = s0;
         advance(s, tau, invJm, n, V);
         ++nSteps;
@@ -280,6 +448,16 @@ label locateTouch
         {
             hi = tau;
         }
+
+        const vector Omega(cmul(invJm, s.Lb));
+        const vector x(shape.supportPoint(-s.nb));
+        const scalar rate = Vn + (x & (s.nb ^ Omega));
+        scalar next = (rate < 0) ? tau - f/rate : -1;
+        if (!(next > lo && next < hi))
+        {
+            next = 0.5*(lo + hi);
+        }
+        tau = next;
     }
     return nSteps;
 }
@@ -697,6 +875,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     s.q = orientation.normalized();
     s.nb = invRotate(s.q, n);
     s.Lb = cmul(Jm, invRotate(s.q, omega));
+    s.Lw = rotate(s.q, s.Lb);
+    s.twoE = s.Lb & cmul(invJm, s.Lb);
     s.z = shape.supportDistance(-s.nb);
     s.t = 0;
     s.displacement = Zero;
@@ -707,6 +887,21 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         mass*specificKineticEnergy(V, s.Lb, invJm);
 
     scalar omegaMax = maxAngularSpeed(s.Lb, invJm);
+
+    // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb, has
+    // |d''| <= |Omega|^2 + |dOmega/dt| <= omegaMax^2 (1 + kappa/sqrt(3))
+    // (Euler's equations: dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k),
+    // with a margin for the discrete rotation of a step
+    scalar kappa = 0;
+    for (direction i = 0; i < 3; ++i)
+    {
+        kappa = max
+        (
+            kappa,
+            mag(Jm[(i + 1) % 3] - Jm[(i + 2) % 3])*invJm[i]
+        );
+    }
+    const scalar sinkCurvature = 1.25*(1 + kappa/Foam::sqrt(3.0));
 
     for (;;)
     {
@@ -733,6 +928,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
                 omegaMax = maxAngularSpeed(s.Lb, invJm);
+                s.Lw = rotate(s.q, s.Lb);
+                s.twoE = s.Lb & cmul(invJm, s.Lb);
 
                 if (result.nContacts >= maxContacts_)
                 {
@@ -744,10 +941,30 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         }
 
         const scalar Vn = n & V;
+
         if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
         {
             result.separated = true;
             break;
+        }
+
+        // The lower bound of the gap over the longest step
+        const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
+        const gapBound g(shape, s, Vn, invJm, sinkCurvature*sqr(omegaMax)*Rb);
+        const scalar gMax = g(dtMax);
+        if (Vn > 0 && gap >= 0 && gMax > 0)
+        {
+            // Looking ahead: no touch over [0, dtMax] (g concave and
+            // positive at both ends), and none after it by the bound of
+            // leftForGood from the lowest point's largest possible sink at
+            // dtMax: separated for good now
+            flightState sMax(s);
+            sMax.z += Vn*dtMax;
+            if (leftForGood(sMax, gMax, Vn, V, omegaMax, Rb))
+            {
+                result.separated = true;
+                break;
+            }
         }
         if (Vn <= 0 && omegaMax*Rb <= VSMALL)
         {
@@ -762,14 +979,19 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         }
         ++result.nFlightSteps;
 
-        const scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
-        const flightState s0(s);
-        advance(s, dt, invJm, n, V);
-
         // A touch is located at a gap in [floor - eps, floor - eps/2],
         // floor = min(gap, 0): below the current gap, so a lowest point
         // that is leaving the wall is never found again
         const scalar floor = min(gap, 0);
+
+        scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
+        if (omegaMax > 0)
+        {
+            dt = max(dt, safeStep(g, gap, floor - eps, dtMax, gMax));
+        }
+        const flightState s0(s);
+        advance(s, dt, invJm, n, V);
+
         const scalar gapNew = s.z - shape.supportDistance(-s.nb);
         if (gapNew < floor - eps)
         {
