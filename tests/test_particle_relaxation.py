@@ -102,6 +102,29 @@ def test_second_order_in_time_step(relax: Path, tmp_path: Path) -> None:
     assert all(1.9 < p < 2.15 for p in orders), (errors, orders)
 
 
+def test_position_tracking_equals_barycentric_walk(relax: Path, tmp_path: Path) -> None:
+    # trackByPosition (the default): inside convex cells the parcel is
+    # followed by its position, the barycentric state set at boundary faces
+    # and at the end of each step; false: OpenFOAM's tet walk in every
+    # sub-step. The same path and the same physics, to round-off.
+    # 1 cm cells along x, 2.5 cm across: many face crossings, by both
+    run(["python", "-m", "dustyfoam", "set", ".", "system/blockMeshDict", "blocks",
+         "( hex (0 1 2 3 4 5 6 7) (2000 4 1) simpleGrading (1 1 1) )"], cwd=relax)
+    off = tmp_path / "off"
+    run(["cp", "-r", str(relax), str(off)], cwd=tmp_path)
+    with open(off / "constant" / "cloudProperties", "a") as f:
+        f.write("\ntrackByPosition false;\n")
+    entries = dict(U="(150 0 0)", omega0="(0 0 2e5)", deltaT="2e-5", endTime="2e-3")
+    _, h_on = run_case(relax, **entries)
+    _, h_off = run_case(off, **entries)
+    assert "convex cells" in (relax / "log.dustyParcelFoam").read_text()
+    assert "convex cells" not in (off / "log.dustyParcelFoam").read_text()
+    assert h_on.shape == h_off.shape and h_on.shape[0] > 50
+    assert h_on[-1, 1] - h_on[0, 1] > 0.1  # through more than 10 cells
+    scale = np.max(np.abs(h_off), axis=0) + 1e-300
+    assert np.all(np.abs(h_on - h_off) <= 1e-12 * scale), np.max(np.abs(h_on - h_off) / scale, axis=0)
+
+
 def test_bounded_at_hundred_response_times(relax: Path) -> None:
     # 1 um: tau = 26 us in the free stream; a step of 100 tau
     tau = 2650 * 1e-12 / (18 * 5.755e-6)

@@ -48,6 +48,15 @@ void Foam::DustyCloud<ParcelType>::calcCellLengths()
     {
         cellLength_[celli] = pow(mesh_.V()[celli]/depth, 1.0/nD);
     }
+
+    if (!trackByPosition_)
+    {
+        return;
+    }
+    cellPlanes_ = cellPlanes(mesh_, cellLength_);
+    Info<< "    convex cells (parcels followed by position inside): "
+        << returnReduce(cellPlanes_.nConvex(), sumOp<label>()) << " of "
+        << returnReduce(mesh_.nCells(), sumOp<label>()) << endl;
 }
 
 
@@ -329,7 +338,13 @@ Foam::DustyCloud<ParcelType>::DustyCloud
             properties_, "maxSubSteps", 10000, allowedLabels::above(1, true)
         )
     ),
+    trackByPosition_
+    (
+        // a bool: any other word than the Switch words stops the run
+        properties_.getOrDefault<bool>("trackByPosition", true)
+    ),
     cellLength_(),
+    cellPlanes_(),
     drag_(nullptr),
     lift_(liftModel::New(properties_.subDict("lift"))),
     torque_(torqueModel::New(properties_.subDict("torque"))),

@@ -35,6 +35,7 @@ Usage
     frozenGas       { gasTime 0; interpolation cell; }
     maxCo           0.3;         // Courant number on the parcel's cell
     maxSubSteps     10000;       // per parcel and step; beyond: lost
+    trackByPosition true;        // in convex cells (false: barycentric)
     drag            { type henderson; }  // gamma: the gas's by default
     lift            { type magnus; }
     torque          { type dennis; }
@@ -75,6 +76,7 @@ SourceFiles
 #include "torqueModel.H"
 #include "particleShape.H"
 #include "CloudFunctionList.H"
+#include "cellPlanes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -129,9 +131,18 @@ private:
 
         label maxSubSteps_;
 
+        //- Follow parcels by position inside convex cells (cellPlanes; with
+        //  cell interpolation), the barycentric state set only at boundary
+        //  faces and at the end of a step
+        bool trackByPosition_;
+
         //- Cell length for the Courant limit: V^(1/nD) of the solved
         //  directions (a 2D cell of depth dz: sqrt(V/dz))
         scalarField cellLength_;
+
+        //- Face planes of the convex cells (the in-cell test of
+        //  DustyParcel::move)
+        cellPlanes cellPlanes_;
 
         autoPtr<dragModel> drag_;
         autoPtr<liftModel> lift_;
@@ -216,10 +227,12 @@ public:
             const frozenGas& gas() const { return gas_; }
             scalar maxCo() const { return maxCo_; }
             label maxSubSteps() const { return maxSubSteps_; }
+            bool trackByPosition() const { return trackByPosition_; }
             scalar cellLength(const label celli) const
             {
                 return cellLength_[celli];
             }
+            const cellPlanes& planes() const { return cellPlanes_; }
             scalar cutDepth() const { return cutDepth_; }
             void setCutDepth(const scalar c) { cutDepth_ = c; }
 

@@ -17,6 +17,9 @@ License
 #include "frozenGas.H"
 #include "particleShape.H"
 #include "rigidBodyRotation.H"
+#include "cellPlanes.H"
+#include "barycentric.H"
+#include "tetIndices.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -53,8 +56,10 @@ Foam::scalar Foam::DustyParcel<ParcelType>::timeAlongTrack
         const scalar target = (1 - remaining)*magS;
         for (int iter = 0; iter < 2; ++iter)
         {
-            const scalar g = sHat & (U_*t + dU*(t*t)*phi2(t*k));
-            const scalar dg = sHat & (U_ + dU*t*phi1(t*k));
+            scalar p1, p2;
+            phi12(t*k, p1, p2);
+            const scalar g = sHat & (U_*t + dU*(t*t)*p2);
+            const scalar dg = sHat & (U_ + dU*t*p1);
             if (mag(dg) < VSMALL) break;
             t = min(max(t - (g - target)/dg, 0), h);
         }
@@ -118,6 +123,70 @@ void Foam::DustyParcel<ParcelType>::rotate
 
 
 template<class ParcelType>
+void Foam::DustyParcel<ParcelType>::locateAt
+(
+    const cellPlanes& planes,
+    const vector& x,
+    const label c
+)
+{
+    const polyMesh& mesh = this->mesh();
+
+    // The barycentric coordinates of x in the tets of the face of c whose
+    // pyramid (apex: the cell centre) holds x; in the one where x is the
+    // most inside, negative round-off clamped as particle's tracking does
+    const label facei = planes.pyramidFace(c, x, mesh.cellCentres()[c]);
+    const label nTets = mesh.faces()[facei].size() - 2;
+
+    barycentric yBest(Zero);
+    scalar minBest = -VGREAT;
+    label tetPtBest = -1;
+    for (label tetPti = 1; tetPti <= nTets; ++tetPti)
+    {
+        const tetIndices ti(c, facei, tetPti);
+        const barycentric y(ti.tet(mesh).pointToBarycentric(x));
+        const scalar m = cmptMin(y);
+        if (m > minBest)
+        {
+            minBest = m;
+            yBest = y;
+            tetPtBest = tetPti;
+        }
+        if (m >= 0)
+        {
+            break;
+        }
+    }
+
+    barycentric& coordinates = const_cast<barycentric&>(this->coordinates());
+    this->cell() = c;
+    this->face() = -1;
+
+    if (minBest > -1e-9)
+    {
+        for (direction i = 0; i < 4; ++i)
+        {
+            yBest.replace(i, max(yBest[i], scalar(0)));
+        }
+        // (particle's own coordinates are writable only through its
+        // tracking; the object is not const)
+        coordinates = yBest/cmptSum(yBest);
+        this->tetFace() = facei;
+        this->tetPt() = tetPtBest;
+        return;
+    }
+
+    // Not found by the pyramid (not expected in a qualifying cell): as
+    // particle::locate (private in v1912), from (almost) the centre of c
+    // in its first tet, tracked to x
+    coordinates = barycentric(1 - 3*SMALL, SMALL, SMALL, SMALL);
+    this->tetFace() = mesh.cells()[c][0];
+    this->tetPt() = 1;
+    this->trackToFace(x - this->position(), 0);
+}
+
+
+template<class ParcelType>
 template<class TrackCloudType>
 bool Foam::DustyParcel<ParcelType>::move
 (
@@ -164,17 +233,39 @@ bool Foam::DustyParcel<ParcelType>::move
 
     label nSubSteps = 0;
 
+    // Inside convex cells (cellPlanes) with cell interpolation the parcel
+    // is followed by its position x and cell c alone: a sub-step's track
+    // x -> x + s leaves the cell where it first crosses one of the cell's
+    // face planes, and an internal face leads to the neighbour, without
+    // OpenFOAM's barycentric walk through the cell's tetrahedra (the same
+    // path: a convex cell with planar faces is the union of its tets).
+    // The barycentric state is set from x before a sub-step that reaches a
+    // boundary face (walls, outlets, processor patches: the ordinary track
+    // and hitFace then handle it) and at the end of the step
+    const cellPlanes& planes = cloud.planes();
+    const bool cellInterpolation =
+        cloud.gas().interpolation() == frozenGas::interpolationType::cell;
+    const bool byPosition = cellInterpolation && cloud.trackByPosition();
+    bool located = true;
+    vector x(Zero);
+    label c = -1;
+
     while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
     {
         if (++nSubSteps > maxSubSteps)
         {
             // Never dropped silently: counted and reported by the cloud
+            if (!located)
+            {
+                locateAt(planes, x, c);
+                located = true;
+            }
             cloud.recordLost(p, "no progress after maxSubSteps sub-steps");
             td.keepParticle = false;
             break;
         }
 
-        const label celli = p.cell();
+        const label celli = located ? p.cell() : c;
         const scalar dtRemaining = (1 - p.stepFraction())*trackTime;
 
         const scalar h =
@@ -186,7 +277,7 @@ bool Foam::DustyParcel<ParcelType>::move
         const frozenGas& fg = cloud.gas();
         const frozenGas::state gas
         (
-            fg.interpolation() == frozenGas::interpolationType::cell
+            cellInterpolation
           ? fg.cellState(celli)
           : fg.stateAt(p.coordinates(), p.currentTetIndices(), celli)
         );
@@ -220,6 +311,47 @@ bool Foam::DustyParcel<ParcelType>::move
         s -= deviation;
         deviation = Zero;
 
+        if (byPosition && planes.convex(celli))
+        {
+            if (located)
+            {
+                x = p.position();
+                c = celli;
+                located = false;
+            }
+
+            label facei = -1;
+            const scalar lambda = planes.exit(celli, x, s, facei);
+
+            if (facei < 0)
+            {
+                // Ends inside the cell
+                x += s;
+                p.stepFraction() =
+                    h < dtRemaining ? p.stepFraction() + h/trackTime : 1;
+                rotate(J, kOmega*rateFactors, gas.Omega, kOmega, h);
+                U_ += dU*h*phi1h;
+                continue;
+            }
+
+            if (mesh.isInternalFace(facei))
+            {
+                // Into the neighbour through an internal face
+                const scalar t = timeAlongTrack(s, 1 - lambda, h, dU, k);
+                x += lambda*s;
+                p.stepFraction() += t/trackTime;
+                rotate(J, kOmega*rateFactors, gas.Omega, kOmega, t);
+                U_ += dU*t*(t == h ? phi1h : phi1(t*k));
+                const label own = mesh.faceOwner()[facei];
+                c = (own == c) ? mesh.faceNeighbour()[facei] : own;
+                continue;
+            }
+
+            // A boundary face: this sub-step is tracked as usual
+            locateAt(planes, x, c);
+            located = true;
+        }
+
         const scalar sf0 = p.stepFraction();
         const scalar remaining = p.trackToFace(s, h/trackTime);
 
@@ -243,6 +375,11 @@ bool Foam::DustyParcel<ParcelType>::move
             // predictor for after it
             ratesCell = -1;
         }
+    }
+
+    if (!located)
+    {
+        locateAt(planes, x, c);
     }
 
     return td.keepParticle;

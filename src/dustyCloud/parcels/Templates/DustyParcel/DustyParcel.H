@@ -52,6 +52,16 @@ Description
     parcel's own cell crossing). A partial track (face hit) is converted to
     the time actually used by inverting the exact displacement.
 
+    With cell interpolation, inside convex cells with planar faces (all of
+    an extruded 2D mesh's, see cellPlanes) a parcel is followed by its
+    position and cell alone: each sub-step's straight track leaves the cell
+    at the first face plane it crosses, an internal face leads to the
+    neighbour, without the barycentric walk through the cell's tetrahedra
+    (the same path, to round-off). The barycentric state is set directly
+    from the position (locateAt) before a sub-step that reaches a boundary
+    face (wall, outlet, processor patch: tracked and handed to hitFace as
+    before) and at the end of the step.
+
 SourceFiles
     DustyParcelI.H
     DustyParcel.C
@@ -67,6 +77,7 @@ SourceFiles
 #include "quaternion.H"
 #include "autoPtr.H"
 #include "particleShape.H"
+#include "cellPlanes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -166,6 +177,15 @@ protected:
             const vector& dU,
             const scalar k
         ) const;
+
+        //- Set the barycentric state (cell, tet, coordinates) to the point
+        //  x of the convex cell c (cellPlanes)
+        void locateAt
+        (
+            const cellPlanes& planes,
+            const vector& x,
+            const label c
+        );
 
         //- A non-sphere's principal moments of inertia per unit mass J
         //  (body frame) and the factors turning the rotational rate of the
