@@ -125,6 +125,49 @@ def test_position_tracking_equals_barycentric_walk(relax: Path, tmp_path: Path) 
     assert np.all(np.abs(h_on - h_off) <= 1e-12 * scale), np.max(np.abs(h_on - h_off) / scale, axis=0)
 
 
+def test_position_tracking_into_cells_that_do_not_qualify(relax: Path, tmp_path: Path) -> None:
+    # A 3D mesh: 10 x 4 x 4 regular cells (convex, planar faces), then a
+    # block with a lifted corner (twisted cells: their faces are not planar,
+    # so they keep the barycentric walk). The parcel crosses from the first
+    # block into the second: the same history as the walk throughout.
+    mesh = relax / "system" / "blockMeshDict"
+    text = mesh.read_text()
+    a, b = text.index("vertices"), text.index("// ****", text.index("vertices"))
+    mesh.write_text(text[:a] + """vertices
+(
+    (0 0 0) (0.1 0 0) (0.1 0.1 0) (0 0.1 0)
+    (0 0 0.1) (0.1 0 0.1) (0.1 0.1 0.1) (0 0.1 0.1)
+    (20 0 0) (20 0.1 0) (20 0 0.1) (20 0.13 0.13)
+);
+blocks
+(
+    hex (0 1 2 3 4 5 6 7) (10 4 4) simpleGrading (1 1 1)
+    hex (1 8 9 2 5 10 11 6) (1990 4 4) simpleGrading (1 1 1)
+);
+boundary
+(
+    ends { type patch; faces ((0 4 7 3) (8 9 11 10)); }
+);
+defaultPatch { name sides; type wall; }
+
+""" + text[b:])
+    cloud = relax / "constant" / "cloudProperties"
+    cloud.write_text(cloud.read_text().replace("origin          (0.1 0.045 0);",
+                                               "origin          (0.05 0.045 0.05);"))
+    off = tmp_path / "off"
+    run(["cp", "-r", str(relax), str(off)], cwd=tmp_path)
+    with open(off / "constant" / "cloudProperties", "a") as f:
+        f.write("\ntrackByPosition false;\n")
+    entries = dict(U="(150 0 0)", omega0="(0 0 2e5)", deltaT="2e-5", endTime="2e-3")
+    _, h_on = run_case(relax, **entries)
+    _, h_off = run_case(off, **entries)
+    assert "convex cells (parcels followed by position inside): 160 of 32000" in (
+        relax / "log.dustyParcelFoam").read_text()
+    assert h_on[0, 1] < 0.1 < h_on[-1, 1]  # from the first block into the second
+    scale = np.max(np.abs(h_off), axis=0) + 1e-300
+    assert np.all(np.abs(h_on - h_off) <= 1e-12 * scale), np.max(np.abs(h_on - h_off) / scale, axis=0)
+
+
 def test_bounded_at_hundred_response_times(relax: Path) -> None:
     # 1 um: tau = 26 us in the free stream; a step of 100 tau
     tau = 2650 * 1e-12 / (18 * 5.755e-6)

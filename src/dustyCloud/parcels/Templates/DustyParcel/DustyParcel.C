@@ -336,18 +336,26 @@ bool Foam::DustyParcel<ParcelType>::move
 
             if (mesh.isInternalFace(facei))
             {
-                // Into the neighbour through an internal face
-                const scalar t = timeAlongTrack(s, 1 - lambda, h, dU, k);
-                x += lambda*s;
-                p.stepFraction() += t/trackTime;
-                rotate(J, kOmega*rateFactors, gas.Omega, kOmega, t);
-                U_ += dU*t*(t == h ? phi1h : phi1(t*k));
                 const label own = mesh.faceOwner()[facei];
-                c = (own == c) ? mesh.faceNeighbour()[facei] : own;
-                continue;
+                const label next =
+                    (own == c) ? mesh.faceNeighbour()[facei] : own;
+
+                if (planes.convex(next))
+                {
+                    // Into the neighbour through an internal face
+                    const scalar t = timeAlongTrack(s, 1 - lambda, h, dU, k);
+                    x += lambda*s;
+                    p.stepFraction() += t/trackTime;
+                    rotate(J, kOmega*rateFactors, gas.Omega, kOmega, t);
+                    U_ += dU*t*(t == h ? phi1h : phi1(t*k));
+                    c = next;
+                    continue;
+                }
             }
 
-            // A boundary face: this sub-step is tracked as usual
+            // A boundary face, or a neighbour that does not qualify: this
+            // sub-step is tracked as usual (and then the barycentric walk
+            // until the parcel is in a qualifying cell again)
             locateAt(planes, x, c);
             located = true;
         }
