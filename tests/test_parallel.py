@@ -261,7 +261,17 @@ def test_dsmc_prisms_on_three_ranks(prepared: Path, tmp_path: Path) -> None:
     ok = (sa.parcels > 50) & (sb.parcels > 50)
     diff = np.abs(sa.mean_dE_over_E - sb.mean_dE_over_E)[ok]
     err = np.hypot(sa.stderr_dE_over_E, sb.stderr_dE_over_E)[ok]
-    assert ok.any() and np.all(diff <= 4 * err + 1e-9)
+    # The impacts of one bin are not independent here: rebounded prisms,
+    # pushed back by the incoming cloud through collisions, hit again near
+    # the stagnation point, so the counts per bin scatter far beyond
+    # Poisson (e.g. 627 against 347 in 5-10 deg). The per-impact standard
+    # errors are widened by the observed overdispersion of the counts,
+    # phi = mean (n_a - n_b)^2 / (n_a + n_b) over the bins (1 for
+    # independent impacts; 1.1-10.7 over four seeds, and max |z|/sqrt(phi)
+    # 1.3-2.2 there).
+    n_a, n_b = sa.parcels[ok], sb.parcels[ok]
+    phi = max(1.0, float(np.mean((n_a - n_b) ** 2 / (n_a + n_b))))
+    assert ok.any() and np.all(diff <= 4 * np.sqrt(phi) * err + 1e-9)
 
 
 @pytest.mark.slow
