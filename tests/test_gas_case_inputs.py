@@ -92,3 +92,38 @@ def test_bad_change_reference_refused(case_copy) -> None:
     _set(case, "system/levelControls", "medium/steadyReference", "-1")
     with pytest.raises(GasCaseError, match="'medium/steadyReference' = '-1'.*positive"):
         write_change_reference(case)
+
+
+# --- a rerun never answers with the earlier run
+
+
+def _earlier_run(case: Path) -> None:
+    """The traces of an earlier run: a solver log, a time, a summary."""
+    (case / "log.dustyCentralFoam").write_text("earlier run\n")
+    (case / "940").mkdir()
+    (case / "postProcessing").mkdir(exist_ok=True)
+    (case / "postProcessing" / "gasSummary.json").write_text('{"iterations": 940}')
+
+
+def test_allrun_starts_afresh(case_copy) -> None:
+    """RunFunctions skip a step whose log exists: Allrun.pre removes the earlier run first."""
+    case = case_copy(GAS)
+    _earlier_run(case)
+    proc = subprocess.run(["./Allrun.pre", "-level", "xcoarse"], cwd=case, capture_output=True, text=True,
+                          env=os.environ | {"PWD": str(case)})
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert not (case / "log.dustyCentralFoam").exists() and not (case / "940").exists()
+    assert not (case / "postProcessing" / "gasSummary.json").exists()
+    assert (case / "constant" / "polyMesh" / "faces").is_file()  # meshed anew
+
+
+def test_bad_input_loses_no_earlier_run(case_copy) -> None:
+    """A refused input stops Allrun.pre before anything of the earlier run is removed."""
+    case = case_copy(GAS)
+    _earlier_run(case)
+    _set(case, "constant/caseParameters", "pInf", "-853")
+    proc = subprocess.run(["./Allrun.pre"], cwd=case, capture_output=True, text=True,
+                          env=os.environ | {"PWD": str(case)})
+    assert proc.returncode != 0
+    assert "pInf" in proc.stdout + proc.stderr
+    assert (case / "log.dustyCentralFoam").read_text() == "earlier run\n" and (case / "940").is_dir()
