@@ -102,6 +102,20 @@ def test_second_order_in_time_step(relax: Path, tmp_path: Path) -> None:
     assert all(1.9 < p < 2.15 for p in orders), (errors, orders)
 
 
+def _with_and_without_position_tracking(relax: Path, tmp_path: Path) -> tuple[np.ndarray, np.ndarray, Path]:
+    """The histories of the case as it is (trackByPosition, the default) and of
+    a copy with trackByPosition false (OpenFOAM's tet walk), 150 m/s, spinning;
+    and the copy's folder."""
+    off = tmp_path / "off"
+    run(["cp", "-r", str(relax), str(off)], cwd=tmp_path)
+    with open(off / "constant" / "cloudProperties", "a") as f:
+        f.write("\ntrackByPosition false;\n")
+    entries = dict(U="(150 0 0)", omega0="(0 0 2e5)", deltaT="2e-5", endTime="2e-3")
+    _, h_on = run_case(relax, **entries)
+    _, h_off = run_case(off, **entries)
+    return h_on, h_off, off
+
+
 def test_position_tracking_equals_barycentric_walk(relax: Path, tmp_path: Path) -> None:
     # trackByPosition (the default): inside convex cells the parcel is
     # followed by its position, the barycentric state set at boundary faces
@@ -110,13 +124,7 @@ def test_position_tracking_equals_barycentric_walk(relax: Path, tmp_path: Path) 
     # 1 cm cells along x, 2.5 cm across: many face crossings, by both
     run(["python", "-m", "dustyfoam", "set", ".", "system/blockMeshDict", "blocks",
          "( hex (0 1 2 3 4 5 6 7) (2000 4 1) simpleGrading (1 1 1) )"], cwd=relax)
-    off = tmp_path / "off"
-    run(["cp", "-r", str(relax), str(off)], cwd=tmp_path)
-    with open(off / "constant" / "cloudProperties", "a") as f:
-        f.write("\ntrackByPosition false;\n")
-    entries = dict(U="(150 0 0)", omega0="(0 0 2e5)", deltaT="2e-5", endTime="2e-3")
-    _, h_on = run_case(relax, **entries)
-    _, h_off = run_case(off, **entries)
+    h_on, h_off, off = _with_and_without_position_tracking(relax, tmp_path)
     assert "convex cells" in (relax / "log.dustyParcelFoam").read_text()
     assert "convex cells" not in (off / "log.dustyParcelFoam").read_text()
     assert h_on.shape == h_off.shape and h_on.shape[0] > 50
@@ -154,13 +162,7 @@ defaultPatch { name sides; type wall; }
     cloud = relax / "constant" / "cloudProperties"
     cloud.write_text(cloud.read_text().replace("origin          (0.1 0.045 0);",
                                                "origin          (0.05 0.045 0.05);"))
-    off = tmp_path / "off"
-    run(["cp", "-r", str(relax), str(off)], cwd=tmp_path)
-    with open(off / "constant" / "cloudProperties", "a") as f:
-        f.write("\ntrackByPosition false;\n")
-    entries = dict(U="(150 0 0)", omega0="(0 0 2e5)", deltaT="2e-5", endTime="2e-3")
-    _, h_on = run_case(relax, **entries)
-    _, h_off = run_case(off, **entries)
+    h_on, h_off, off = _with_and_without_position_tracking(relax, tmp_path)
     assert "convex cells (parcels followed by position inside): 160 of 32000" in (
         relax / "log.dustyParcelFoam").read_text()
     assert h_on[0, 1] < 0.1 < h_on[-1, 1]  # from the first block into the second

@@ -115,6 +115,20 @@ Foam::scalar Foam::functionObjects::solutionChange::slope
 }
 
 
+Foam::scalar Foam::functionObjects::solutionChange::windowMean
+(
+    const DynamicList<Tuple2<label, scalar>>& history
+)
+{
+    scalar mean = 0;
+    for (const auto& s : history)
+    {
+        mean += s.second();
+    }
+    return mean/history.size();
+}
+
+
 bool Foam::functionObjects::solutionChange::steadyMonitor
 (
     const label monitori,
@@ -127,12 +141,7 @@ bool Foam::functionObjects::solutionChange::steadyMonitor
         return false;   // not yet a full window of samples
     }
 
-    scalar mean = 0;
-    for (const auto& s : h)
-    {
-        mean += s.second();
-    }
-    mean /= h.size();
+    const scalar mean = windowMean(h);
 
     for (const auto& s : h)
     {
@@ -293,12 +302,7 @@ Foam::label Foam::functionObjects::solutionChange::monitorSettling
         return max(left, label(0));
     }
 
-    scalar mean = 0;
-    for (const auto& s : h)
-    {
-        mean += s.second();
-    }
-    mean /= h.size();
+    const scalar mean = windowMean(h);
 
     for (const auto& s : h)
     {

@@ -186,6 +186,9 @@ class solutionChange
         //- Least-squares slope of the samples [1/iteration]
         static scalar slope(const DynamicList<Tuple2<label, scalar>>& history);
 
+        //- Mean value of the samples (not empty)
+        static scalar windowMean(const DynamicList<Tuple2<label, scalar>>& history);
+
         //- Whether every sample of a monitor lies within its tolerance of
         //  the window mean (and the window is full)
         bool steadyMonitor(const label monitori, const label iteration) const;
