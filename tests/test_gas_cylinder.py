@@ -8,6 +8,7 @@ wall is hotter than T0 = 267.9 K and heats the gas).
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 from pathlib import Path
 
@@ -92,6 +93,64 @@ def test_solver_log_has_progress_lines(coarse_gas_case: Path) -> None:
     assert any("iterations left" in line for line in lines)
     assert "orders counted from the reference change 0.01" in log  # levelControls coarse/steadyReference
     assert "steady state reached" in log
+
+
+def monitor_rule(case: Path, tmp_path: Path) -> tuple[np.ndarray, list[str], dict[str, float], dict[str, str]]:
+    """solutionChange.dat's rows and column names, the monitors' tolerances and the steadyState
+    entries window and nStartUp, read with foamDictionary from the expanded controlDict."""
+    expanded = tmp_path / "controlDict"
+    env = {**os.environ, "PWD": str(case)}  # else OpenFOAM warns on stdout that PWD is not the cwd
+    expanded.write_text(subprocess.run(["foamDictionary", "system/controlDict", "-expand"], cwd=case, env=env,
+                                       capture_output=True, text=True, check=True).stdout)
+
+    def entry(name: str, *flags: str) -> str:
+        return subprocess.run(["foamDictionary", str(expanded), "-entry", f"functions/steadyState/{name}", *flags],
+                              capture_output=True, text=True, check=True).stdout.strip()
+
+    tolerances = {m: float(entry(f"monitors/{m}/tolerance", "-value")) for m in entry("monitors", "-keywords").split()}
+    coeffs = {k: entry(k, "-value") for k in ("window", "nStartUp")}
+    dat = next((case / "postProcessing" / "steadyState").glob("*/solutionChange.dat"))
+    header = [line for line in dat.read_text().splitlines() if line.startswith("#")][-1]
+    return np.loadtxt(dat, comments="#", ndmin=2), header.lstrip("#").split(), tolerances, coeffs
+
+
+@pytest.mark.slow
+def test_stop_and_iterations_left_recomputed(coarse_gas_case: Path, tmp_path: Path) -> None:
+    """The stop iteration and the progress lines' "at least N iterations left (monitors' window)"
+    recomputed from solutionChange.dat with the rule as system/monitors states it: stop at the first
+    iteration (>= nStartUp, a full window after the first sample) where no order is missing and every
+    monitor's samples of the last `window` iterations lie within its tolerance of their mean; while a
+    monitor is not steady it needs at least until its last sample outside the tolerance has left the
+    window (and the first window is full)."""
+    rows, names, tol, coeffs = monitor_rule(coarse_gas_case, tmp_path)
+    window, start_up = int(coeffs["window"]), int(coeffs["nStartUp"])
+    monitors = list(tol)
+    col = {m: names.index(m) for m in monitors}
+    it, missing = rows[:, 0].astype(int), rows[:, names.index("missingOrders")]
+    first = it[0]
+
+    def settling(i: int) -> int:
+        sel = (it > i - window) & (it <= i)
+        left_all = max(start_up - i, 0)
+        for m in monitors:
+            v = rows[sel, col[m]]
+            out = it[sel][np.abs(v - v.mean()) > tol[m]]
+            if i - first >= window and out.size == 0:
+                continue  # steady
+            left = max([first + window - i] + [int(s) + window - i for s in out])
+            left_all = max(left_all, max(left, 1))
+        return left_all
+
+    stops = [int(i) for i, miss in zip(it, missing) if miss <= 0 and i >= start_up and settling(int(i)) == 0]
+    assert stops and stops[0] == it[-1] == summary(coarse_gas_case)["iterations"]
+
+    lines = [line for line in solver_log(coarse_gas_case).read_text().splitlines()
+             if line.startswith("solutionChange: iteration") and "monitors' window" in line]
+    assert lines, "no progress line with the monitors' estimate"
+    for line in lines:
+        i = int(line.split()[2].rstrip(":"))
+        n = int(line.split("at least ")[1].split()[0])
+        assert n == settling(i), line
 
 
 @pytest.mark.slow

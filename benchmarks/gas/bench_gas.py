@@ -77,6 +77,7 @@ import datetime
 import json
 import math
 import os
+import resource
 import shutil
 import signal
 import subprocess
@@ -387,10 +388,13 @@ def sequence(levels: list[str], nprocs: int, reuse: bool) -> list[dict]:
         if fresh.exists():
             shutil.rmtree(fresh)
         gascase.CACHE_DIR = fresh
+        os.environ["DUSTYFOAM_GAS_CACHE"] = str(fresh)  # Allrun.pre's own calls of gascase
     parallel = nprocs > 1
     start = time.perf_counter()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     gascase.ensure_gas_case(levels[-1], parallel)
     total = time.perf_counter() - start
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     rows = []
     for level in levels:
         case = gascase.cached_case(level, parallel) or gascase.cached_case(level, not parallel)
@@ -400,6 +404,8 @@ def sequence(levels: list[str], nprocs: int, reuse: bool) -> list[dict]:
         s.update(nprocs=2 if "parallel" in case.name else 1, entry=case.name)
         rows.append(s)
     rows[-1]["total_wall_s"] = None if reuse else total
+    rows[-1]["total_cpu_s"] = None if reuse else (cpu1.ru_utime + cpu1.ru_stime - cpu0.ru_utime - cpu0.ru_stime)
+    rows[-1]["load_average"] = os.getloadavg()
     return rows
 
 
@@ -414,6 +420,11 @@ def sequence_table(rows: list[dict]) -> str:
             f"{'yes' if r['converged'] else 'no'} | {r['cpu_time_s']:.0f} | {r['wall_time_s']:.0f} | "
             f"{r['standoff_m'] * 1e3:.3f} | {r['p_stag_Pa']:.0f} | {r['cd']:.4f} | {r['q_stag_W_m2']:.0f} |"
         )
+    last = rows[-1]
+    if last.get("total_wall_s") is not None:
+        lines += ["", f"From an empty cache to {last['level']}: {last['total_wall_s'] / 60:.1f} min wall, "
+                  f"{(last.get('total_cpu_s') or 0) / 60:.1f} CPU min (every process), "
+                  f"load average at the end {' '.join(f'{x:.1f}' for x in last.get('load_average', ()))}"]
     return "\n".join(lines)
 
 
@@ -645,6 +656,8 @@ def main() -> None:
     p.add_argument("-stock-cached", nargs="*", default=[],
                    help="levels whose stock run is the project cache's forward-Euler entry (bit-identical to stock)")
     p.add_argument("-max-minutes", type=float, default=30)
+    p.add_argument("-stock-only", action="store_true",
+                   help="run only stock on -stock-levels (the implicit answer is the cache's sequenced entry)")
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -679,7 +692,8 @@ def main() -> None:
             stock = cached_stock(level) if level in args.stock_cached else None
             if stock is not None:
                 old[(level, "rhoCentralFoam", False)] = stock
-            runs = (["rhoCentralFoam"] if level in args.stock_levels and stock is None else []) + ["dustyCentralFoam"]
+            runs = (["rhoCentralFoam"] if level in args.stock_levels and stock is None else []) + \
+                ([] if args.stock_only else ["dustyCentralFoam"])
             for solver in runs:
                 r = run_cold(level, solver, args.max_minutes, args.lusgs)
                 old[(level, solver, "LUSGS" in r["update"])] = r

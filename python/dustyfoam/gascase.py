@@ -10,7 +10,7 @@ callers -- pytest-xdist workers, several sessions -- wait for the one that is
 running it instead of running it twice.
 
 Grid sequencing: ``medium`` starts from the converged ``coarse`` solution,
-``fine`` and ``paper`` from ``medium`` (``SEQUENCE``), each taken from this cache (run
+``fine`` and ``paper`` from ``medium``, ``xfine`` from ``fine`` (``SEQUENCE``), each taken from this cache (run
 first if missing; a converged entry of either the serial or the parallel
 flavour serves); ``cold=True`` starts from Billig's shock instead. The case's
 ``Allrun.pre`` asks for its source with ``python -m dustyfoam.gascase path``.
@@ -52,12 +52,13 @@ from dustyfoam.freestream import CaseParameterError, read_free_stream
 from dustyfoam.mesh import LEVELS
 
 GAS_TUTORIAL = PROJECT_DIR / "tutorials" / "cylinderM3" / "gas"
-CACHE_DIR = PROJECT_DIR / "build" / "test-cache"
+CACHE_DIR = Path(os.environ.get("DUSTYFOAM_GAS_CACHE") or PROJECT_DIR / "build" / "test-cache")
+"""The cache; ``DUSTYFOAM_GAS_CACHE`` names another (the solvers' own calls of this module inherit it)."""
 _MODULES = ("mesh.py", "gas.py", "freestream.py")
 _DONE = "gasSummary.json"
 _RECORD = "cacheEntry.json"
 
-SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "paper": "medium"}
+SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "xfine": "fine", "paper": "medium"}
 """Level -> the coarser level whose converged solution starts it (others start from Billig's shock)."""
 
 
