@@ -10,7 +10,7 @@ callers -- pytest-xdist workers, several sessions -- wait for the one that is
 running it instead of running it twice.
 
 Grid sequencing: ``medium`` starts from the converged ``coarse`` solution,
-``fine`` and ``paper`` from ``medium``, ``xfine`` from ``fine`` (``SEQUENCE``), each taken from this cache (run
+``fine`` and ``paper`` from ``medium`` (``SEQUENCE``), each taken from this cache (run
 first if missing; a converged entry of either the serial or the parallel
 flavour serves); ``cold=True`` starts from Billig's shock instead. The case's
 ``Allrun.pre`` asks for its source with ``python -m dustyfoam.gascase path``.
@@ -58,7 +58,7 @@ _MODULES = ("mesh.py", "gas.py", "freestream.py")
 _DONE = "gasSummary.json"
 _RECORD = "cacheEntry.json"
 
-SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "xfine": "fine", "paper": "medium"}
+SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "paper": "medium"}
 """Level -> the coarser level whose converged solution starts it (others start from Billig's shock)."""
 
 

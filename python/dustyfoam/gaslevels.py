@@ -59,17 +59,26 @@ class Configuration:
 
     shape: str
     diameter_um: float
+    collisions: bool = False
+    """DSMC collisions at alpha_p_inf = 1e-3 (the claims' collisional runs): their cells are the gas mesh's."""
 
     @property
     def name(self) -> str:
-        return f"{self.shape}_{self.diameter_um:g}um"
+        return f"{self.shape}_{self.diameter_um:g}um" + ("_dsmc_1e-3" if self.collisions else "")
 
     def entries(self) -> dict[str, str]:
-        return {"shapeFractions": f"{{ {self.shape} 1; }}", "sizeDistribution/type": "fixed",
-                "sizeDistribution/d": f"{self.diameter_um * 1e-6:g}", "collisionModel": "none"}
+        e = {"shapeFractions": f"{{ {self.shape} 1; }}", "sizeDistribution/type": "fixed",
+             "sizeDistribution/d": f"{self.diameter_um * 1e-6:g}", "collisionModel": "none"}
+        if self.collisions:
+            e.update(collisionModel="dsmc", volumeFraction="1e-3")
+        return e
 
 
 CONFIGURATIONS = tuple(Configuration(s, d) for s in ("sphere", "prism") for d in (1.0, 10.0))
+"""The default comparison: collisions off."""
+
+KNOWN = {c.name: c for c in (*CONFIGURATIONS, *(Configuration(s, 10.0, True) for s in ("sphere", "prism")))}
+"""Every configuration ``--configurations`` may name."""
 
 
 def run_measures(config: Configuration, level: str, seed: int, gas: Path, parcels: int, out: Path) -> dict[str, float]:
@@ -197,14 +206,15 @@ def markdown(result: dict[str, object]) -> str:
     return "\n".join(lines)
 
 
-def run(levels: list[str], seeds: int, parcels: int, out: Path, jobs: int) -> dict[str, object]:
+def run(levels: list[str], seeds: int, parcels: int, out: Path, jobs: int,
+        configurations: tuple[Configuration, ...] = CONFIGURATIONS) -> dict[str, object]:
     from dustyfoam.claims import gas_level
 
     out.mkdir(parents=True, exist_ok=True)
     from dustyfoam.gascase import converged_case
 
     gases = {level: converged_case(level) for level in levels}
-    tasks = [(c, lv, k) for lv in levels for c in CONFIGURATIONS for k in range(1, seeds + 1)]
+    tasks = [(c, lv, k) for lv in levels for c in configurations for k in range(1, seeds + 1)]
     start = time.perf_counter()
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         results = list(pool.map(lambda t: run_measures(t[0], t[1], t[2], gases[t[1]], parcels, out), tasks))
@@ -218,9 +228,10 @@ def run(levels: list[str], seeds: int, parcels: int, out: Path, jobs: int) -> di
         info = gas_level(g)
         gas_text[lv] = f"{info.get('cells', '?')} cells"
     curves = {lv: {c.name: _curve([out / "runs" / f"{lv}_{c.name}_s{k}" for k in range(1, seeds + 1)])
-                   for c in CONFIGURATIONS} for lv in levels}
+                   for c in configurations} for lv in levels}
     plot(curves, out, gas_text)
     result = {"levels": levels, "seeds": seeds, "parcels": parcels, "gas": gas_text,
+              "configurations": [c.name for c in configurations],
               "gas_cases": {lv: str(g) for lv, g in gases.items()},
               "comparison": compare({lv: {c: {m: v for m, v in ms.items() if m in MEASURES}
                                               for c, ms in per.items()} for lv, per in values.items()}, levels),
@@ -237,6 +248,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--parcels", type=int, default=4000)
     parser.add_argument("--out", type=Path, default=OUT)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--configurations", nargs="+", choices=list(KNOWN), default=[c.name for c in CONFIGURATIONS],
+                        help="default: the collision-free ones; *_dsmc_1e-3: DSMC collisions, whose cells are the gas mesh's")
     args = parser.parse_args(argv)
     from dustyfoam.gascase import check_level
 
@@ -244,7 +257,8 @@ def main(argv: list[str] | None = None) -> int:
         check_level(level)
     if args.seeds < 2:
         parser.error("--seeds: at least 2 (the standard errors come from the scatter over the seeds)")
-    result = run(args.levels, args.seeds, args.parcels, args.out.resolve(), args.jobs)
+    result = run(args.levels, args.seeds, args.parcels, args.out.resolve(), args.jobs,
+                 tuple(KNOWN[n] for n in args.configurations))
     print(f"chosen gas level: {result['comparison']['chosen']} -> {args.out}/gasLevels.md")
     return 0
 
