@@ -87,6 +87,7 @@ def run_measures(config: Configuration, level: str, seed: int, gas: Path, parcel
     from dustyfoam.claims import WRITE_INTERVAL, cylinder_measures
 
     s = S.Scenario(f"{level}_{config.name}_s{seed}", config.entries(), write_interval=WRITE_INTERVAL,
+                   delta_t=S.COLLISION_DT if config.collisions else None,
                    properties=S.seed_properties(seed), functions_off=("phaseFields",))
     case = S.run_scenario(s, gas, out / "runs", parcels)
     summary = json.loads((case / "postProcessing" / "particleSummary.json").read_text())
