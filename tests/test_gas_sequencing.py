@@ -86,6 +86,18 @@ def test_unconverged_source_refused(case_copy, tmp_path: Path) -> None:
         check_source(case, other)
 
 
+def test_rebuilt_solver_is_another_cache_entry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The entry's hash covers the gas solver's build: another dustyCentralFoam is another entry."""
+    monkeypatch.setenv("FOAM_USER_APPBIN", str(tmp_path))
+    solver = tmp_path / "dustyCentralFoam"
+    solver.write_bytes(b"one build")
+    first = entry_name("coarse", False, False)
+    solver.write_bytes(b"another build")
+    assert entry_name("coarse", False, False) != first
+    solver.write_bytes(b"one build")
+    assert entry_name("coarse", False, False) == first
+
+
 def test_cache_entry_of_other_parameters_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(gascase, "CACHE_DIR", tmp_path)
     name = entry_name("coarse", False, False)

@@ -4,8 +4,9 @@
 or another case folder) into ``build/test-cache/gas-<level>[-cold][-parallel]-<hash>/``
 and runs its ``Allrun`` there, unless a converged run for the same inputs is
 already there. The hash covers every input file of the case (dictionaries,
-scripts) and the Python modules that make the mesh and the fields, so any
-change reruns the case. A file lock (``fcntl.flock``) makes concurrent
+scripts), the Python modules that make the mesh and the fields, and the
+build of ``dustyCentralFoam`` and its libraries, so any change -- a rebuilt
+solver too -- reruns the case. A file lock (``fcntl.flock``) makes concurrent
 callers -- pytest-xdist workers, several sessions -- wait for the one that is
 running it instead of running it twice.
 
@@ -57,6 +58,10 @@ CACHE_DIR = Path(os.environ.get("DUSTYFOAM_GAS_CACHE") or PROJECT_DIR / "build" 
 _MODULES = ("mesh.py", "gas.py", "freestream.py")
 _DONE = "gasSummary.json"
 _RECORD = "cacheEntry.json"
+_SOLVER_FILES = (("FOAM_USER_APPBIN", "dustyCentralFoam"), ("FOAM_USER_LIBBIN", "libconstantPrSutherlandThermo.so"),
+                 ("FOAM_USER_LIBBIN", "libdustyFunctionObjects.so"), ("FOAM_USER_LIBBIN", "libdustyCore.so"))
+"""The gas solver and the project's libraries it loads (controlDict's libs and what they link): a
+rebuilt solver is another input."""
 
 SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "paper": "medium"}
 """Level -> the coarser level whose converged solution starts it (others start from Billig's shock)."""
@@ -67,7 +72,7 @@ class GasCacheError(RuntimeError):
 
 
 def input_hash(tutorial: Path = GAS_TUTORIAL) -> str:
-    """Hash of the tutorial's input files and of the Python modules it runs."""
+    """Hash of the tutorial's input files, of the Python modules it runs and of the solver's build."""
     h = hashlib.sha256()
     files = sorted(
         p
@@ -78,6 +83,10 @@ def input_hash(tutorial: Path = GAS_TUTORIAL) -> str:
     for f in files:
         h.update(str(f.name if f.parent.name == "dustyfoam" else f.relative_to(tutorial)).encode())
         h.update(f.read_bytes())
+    for var, name in _SOLVER_FILES:
+        binary = Path(os.environ.get(var, "")) / name
+        h.update(name.encode())
+        h.update(binary.read_bytes() if binary.is_file() else b"missing")
     return h.hexdigest()[:12]
 
 
