@@ -60,6 +60,38 @@ Foam::scalar Foam::dragModel::relaxationRate
 }
 
 
+void Foam::dragModel::prepare
+(
+    const scalar r,
+    const scalar rhop,
+    const scalar rho,
+    const scalar mu,
+    const scalar c,
+    prepared& pd
+) const
+{
+    pd.r = r;
+    pd.rhop = rhop;
+    pd.rho = rho;
+    pd.mu = mu;
+    pd.c = c;
+    for (scalar& x : pd.coeffs)
+    {
+        x = 0;
+    }
+}
+
+
+Foam::scalar Foam::dragModel::preparedRelaxationRate
+(
+    const scalar magUr,
+    const prepared& pd
+) const
+{
+    return relaxationRate(magUr, pd.r, pd.rhop, pd.rho, pd.mu, pd.c);
+}
+
+
 Foam::vector Foam::dragModel::force
 (
     const vector& Ur,

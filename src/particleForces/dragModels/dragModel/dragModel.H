@@ -162,6 +162,40 @@ public:
             const scalar c
         ) const;
 
+        //- The slip-independent part of the drag of one particle (radius
+        //  r, density rhop) in one gas state (rho, mu, c): filled once by
+        //  prepare(), then preparedRelaxationRate() for any slip. With the
+        //  gas frozen in a cell the cloud prepares it once per cell and
+        //  particle size (see DustyCloud::rates)
+        struct prepared
+        {
+            scalar r, rhop, rho, mu, c;
+
+            //- The model's own values (see the model's prepare)
+            scalar coeffs[8];
+        };
+
+        //- Prepare the slip-independent part; the base class stores the
+        //  inputs, models with slip-independent factors override it
+        virtual void prepare
+        (
+            const scalar r,
+            const scalar rhop,
+            const scalar rho,
+            const scalar mu,
+            const scalar c,
+            prepared& pd
+        ) const;
+
+        //- relaxationRate(magUr, r, rhop, rho, mu, c) with the
+        //  slip-independent part prepared (equal to round-off; the base
+        //  class calls relaxationRate itself: bit-identical)
+        virtual scalar preparedRelaxationRate
+        (
+            const scalar magUr,
+            const prepared& pd
+        ) const;
+
         //- Drag force [N] on a sphere of radius r [m] with slip
         //  Ur = v - v_p [m/s] (gas minus particle velocity)
         vector force

@@ -158,4 +158,100 @@ Foam::scalar Foam::dragModels::henderson::CdRe
 }
 
 
+void Foam::dragModels::henderson::prepare
+(
+    const scalar r,
+    const scalar rhop,
+    const scalar rho,
+    const scalar mu,
+    const scalar c,
+    prepared& pd
+) const
+{
+    dragModel::prepare(r, rhop, rho, mu, c, pd);
+
+    // Re = ReByU U, M = MByU U, S = SByU U
+    const scalar ReByU = 2*rho*r/mu;
+    const scalar MByU = 1/c;
+    const scalar SByU = MByU*sqrtHalfGamma_;
+
+    if (!(ReByU > 0 && ReByU < VGREAT && MByU > 0 && MByU < VGREAT))
+    {
+        // Not a gas state the prepared form covers: the general formula
+        pd.coeffs[0] = -1;
+        return;
+    }
+
+    // exp(-0.247 Re/S) and exp(-M/Re), slip-independent
+    const scalar eViscous = expMinusRatio(0.247*ReByU, SByU);
+    const scalar eMolecular = expMinusRatio(MByU, ReByU);
+
+    const scalar sqrtReByU = sqrt(ReByU);
+
+    pd.coeffs[0] = ReByU;
+    pd.coeffs[1] = MByU;
+    pd.coeffs[2] = 3*mu/(16*rhop*r*r);
+    // 24 Re/(Re + S [4.33 + f exp(-0.247 Re/S)]), U cancelled
+    pd.coeffs[3] = 24*ReByU/(ReByU + SByU*(4.33 + wallFactor_*eViscous));
+    // 0.6 S (1 - exp(-M/Re)) Re = coeffs[4] U^2
+    pd.coeffs[4] = 0.6*SByU*ReByU*(1 - eMolecular);
+    pd.coeffs[5] = sqrtReByU;
+    // M/(2 sqrt(Re)) = coeffs[6] sqrt(U)
+    pd.coeffs[6] = 0.5*MByU/sqrtReByU;
+    // sqrt(Re)/(sqrt(Re) + 1.86 sqrt(M)), U cancelled
+    pd.coeffs[7] = sqrtReByU/(sqrtReByU + 1.86*sqrt(MByU));
+}
+
+
+Foam::scalar Foam::dragModels::henderson::preparedRelaxationRate
+(
+    const scalar magUr,
+    const prepared& pd
+) const
+{
+    const scalar* cf = pd.coeffs;
+    if (cf[0] < 0)
+    {
+        return relaxationRate(magUr, pd.r, pd.rhop, pd.rho, pd.mu, pd.c);
+    }
+
+    // The slip floor of dragModel::relaxationRate
+    const scalar U = max(magUr, scalar(1e-30));
+    const scalar Re = cf[0]*U;
+    const scalar Mach = cf[1]*U;
+
+    scalar CdRe;
+    if (Mach <= MachSub)
+    {
+        const scalar sqrtU = sqrt(U);
+        const scalar sqrtRe = cf[5]*sqrtU;
+        const scalar a = 0.03*Re + 0.48*sqrtRe;
+        const scalar M2 = sqr(Mach);
+        const scalar x = cf[6]*sqrtU;
+        const scalar pressure =
+            ((4.5 + 0.38*a)/(1 + a) + 0.1*M2 + 0.2*sqr(sqr(M2)))
+           *(x >= 700 ? 0 : exp(-x));
+
+        CdRe = cf[3] + pressure*Re + cf[4]*sqr(U);
+    }
+    else if (Mach >= MachSup)
+    {
+        const scalar invS = 1/(Mach*sqrtHalfGamma_);
+        const scalar invS2 = sqr(invS);
+        const scalar freeMolecular =
+            2 + 2*invS2 + 1.058*invS*sqrtTpByT_ - sqr(invS2);
+        const scalar continuum = 0.9 + 0.34*sqr(invS*sqrtHalfGamma_);
+        const scalar w = cf[7];
+
+        CdRe = (w*continuum + (1 - w)*freeMolecular)*Re;
+    }
+    else
+    {
+        CdRe = Cd(Re, Mach)*Re;
+    }
+
+    return cf[2]*CdRe;
+}
+
+
 // ************************************************************************* //

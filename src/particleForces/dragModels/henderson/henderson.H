@@ -56,6 +56,22 @@ Description
     - The supersonic branch is written as a weighted mean with weight
       \f$ \sqrt{Re}/(\sqrt{Re} + 1.86\sqrt{M}) \f$, finite at Re = 0.
 
+    Prepared form (prepare, preparedRelaxationRate): with
+    \f$ Re = K U \f$, \f$ M = U/c \f$ and \f$ K = 2\rho r_p/\mu \f$ of one
+    particle in one gas state, the ratios Re/S and M/Re do not depend on
+    the slip U, nor do the exponentials of the viscous and free-molecular
+    terms, and the subsonic \f$ C_D Re \f$ is
+    \f[
+        C_D Re = \frac{24 K}{K + (S/U)[4.33 + f e^{-0.247 Re/S}]}
+               + Re\, P(Re, M)\, e^{-\frac{1}{2} M/\sqrt{Re}}
+               + 0.6 (S/U) K \left(1 - e^{-M/Re}\right) U^2
+    \f]
+    (P the bracket of the pressure term), one exponential per slip instead
+    of three; the supersonic weight \f$ 1/(1 + 1.86\sqrt{M/Re}) \f$ is
+    slip-independent too. The same formula rearranged: equal to round-off
+    (tests/test_fast_rates.py: Re 1e-3..1e5, M 0..6). Between M = 1 and
+    1.75 Cd itself is evaluated.
+
     Check values with gamma = 1.4, Tp/T = 1 (doc/model-readings.md sect. 8), all
     reproduced to six digits: (Re, M) = (1, 0.1): 20.4921; (100, 0.5):
     1.08937; (1000, 0.8): 0.583900; (100, 2): 1.45026; (10, 3): 1.83403;
@@ -178,6 +194,24 @@ public:
 
         //- C_D Re, finite at Re = 0
         virtual scalar CdRe(const scalar Re, const scalar Mach) const;
+
+        //- The slip-independent factors (see the class description)
+        virtual void prepare
+        (
+            const scalar r,
+            const scalar rhop,
+            const scalar rho,
+            const scalar mu,
+            const scalar c,
+            prepared& pd
+        ) const;
+
+        //- The relaxation rate from the prepared factors
+        virtual scalar preparedRelaxationRate
+        (
+            const scalar magUr,
+            const prepared& pd
+        ) const;
 };
 
 

@@ -30,4 +30,36 @@ Foam::liftModel::liftModel(const dictionary& dict)
 {}
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::liftModel::prepare
+(
+    const scalar r,
+    const scalar m,
+    const scalar rho,
+    const scalar mu,
+    prepared& pd
+) const
+{
+    pd.r = r;
+    pd.m = m;
+    pd.rho = rho;
+    pd.mu = mu;
+    pd.coeffs[0] = pd.coeffs[1] = 0;
+}
+
+
+Foam::vector Foam::liftModel::preparedAcceleration
+(
+    const vector& Ur,
+    const scalar magUr,
+    const vector& Omegar,
+    const scalar magOmegar,
+    const prepared& pd
+) const
+{
+    return force(pd.rho, pd.mu, pd.r, Ur, Omegar)/pd.m;
+}
+
+
 // ************************************************************************* //

@@ -122,6 +122,40 @@ public:
             const vector& Ur,
             const vector& Omegar
         ) const = 0;
+
+        //- The slip-independent part of the lift on one particle (radius
+        //  r, mass m) in one gas state (rho, mu): filled once by
+        //  prepare(), then preparedAcceleration() for any slip and spin
+        struct prepared
+        {
+            scalar r, m, rho, mu;
+
+            //- The model's own values (see the model's prepare)
+            scalar coeffs[2];
+        };
+
+        //- Prepare the slip-independent part; the base class stores the
+        //  inputs
+        virtual void prepare
+        (
+            const scalar r,
+            const scalar m,
+            const scalar rho,
+            const scalar mu,
+            prepared& pd
+        ) const;
+
+        //- force(rho, mu, r, Ur, Omegar)/m [m/s^2] from the prepared part,
+        //  with magUr = |Ur| and magOmegar = |Omegar| (equal to round-off;
+        //  the base class divides force() by m: bit-identical)
+        virtual vector preparedAcceleration
+        (
+            const vector& Ur,
+            const scalar magUr,
+            const vector& Omegar,
+            const scalar magOmegar,
+            const prepared& pd
+        ) const;
 };
 
 

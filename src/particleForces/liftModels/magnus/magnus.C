@@ -90,4 +90,59 @@ Foam::vector Foam::liftModels::magnus::force
 }
 
 
+void Foam::liftModels::magnus::prepare
+(
+    const scalar r,
+    const scalar m,
+    const scalar rho,
+    const scalar mu,
+    prepared& pd
+) const
+{
+    liftModel::prepare(r, m, rho, mu, pd);
+
+    // force/m = coeffs[0] C_omega (Omegar ^ Ur)
+    pd.coeffs[0] = 4.0/3.0*constant::mathematical::pi*pow3(r)*rho/m;
+    // 0.4 log(r) + 0.7 log(2 rho r/mu)
+    pd.coeffs[1] = 0.4*log(r) + 0.7*log(2*rho*r/mu);
+}
+
+
+Foam::vector Foam::liftModels::magnus::preparedAcceleration
+(
+    const vector& Ur,
+    const scalar magUr,
+    const vector& Omegar,
+    const scalar magOmegar,
+    const prepared& pd
+) const
+{
+    if (magUr < VSMALL || magOmegar < VSMALL)
+    {
+        return Zero;
+    }
+
+    const scalar gammaOmega = magOmegar*pd.r/magUr;
+
+    scalar Comega = 0.75;
+    if (2*gammaOmega >= 0.45)
+    {
+        // gamma^0.4 Re^0.7 = exp(coeffs[1] + 0.1 log(|Omegar|^4 |Ur|^3)),
+        // the product in the range of doubles (else two logarithms)
+        const scalar X = sqr(sqr(magOmegar))*sqr(magUr)*magUr;
+        const scalar lnPower =
+            (X > 1e-300 && X < 1e300 && std::isfinite(pd.coeffs[1]))
+          ? pd.coeffs[1] + 0.1*log(X)
+          : 0.4*log(gammaOmega) + 0.7*log(2*pd.rho*magUr*pd.r/pd.mu);
+
+        Comega =
+            0.375
+           *(0.45 + (2*gammaOmega - 0.45)*exp(-0.075*exp(lnPower)))
+           /gammaOmega;
+    }
+
+    return (Comega*pd.coeffs[0])*(Omegar ^ Ur);
+}
+
+
 // ************************************************************************* //

@@ -53,6 +53,16 @@ Description
 
     The published constants (0.45, 0.075, 0.4, 0.7) are fixed, not entries.
 
+    Prepared form (prepare, preparedAcceleration): with
+    \f$ Re_p = K |\vec{v} - \vec{v}_p| \f$, \f$ K = 2\rho r_p/\mu \f$,
+    \f$ \gamma_\omega^{0.4} Re_p^{0.7} = \exp[0.4 \ln r_p + 0.7 \ln K
+    + 0.1 \ln(|\vec{\Omega} - \vec{\Omega}_p|^4 |\vec{v} - \vec{v}_p|^3)] \f$:
+    one logarithm per slip instead of two, the first two terms prepared
+    once per particle and gas state; the acceleration is
+    \f$ C_\omega (\rho/\rho_p) [(\vec{\Omega} - \vec{\Omega}_p) \times
+    (\vec{v} - \vec{v}_p)] \f$ for the sphere. Equal to round-off
+    (tests/test_fast_rates.py).
+
 Usage
     \verbatim
     lift
@@ -121,6 +131,26 @@ public:
             const scalar r,
             const vector& Ur,
             const vector& Omegar
+        ) const;
+
+        //- The slip-independent factors (see the class description)
+        virtual void prepare
+        (
+            const scalar r,
+            const scalar m,
+            const scalar rho,
+            const scalar mu,
+            prepared& pd
+        ) const;
+
+        //- The acceleration from the prepared factors
+        virtual vector preparedAcceleration
+        (
+            const vector& Ur,
+            const scalar magUr,
+            const vector& Omegar,
+            const scalar magOmegar,
+            const prepared& pd
         ) const;
 };
 

@@ -98,4 +98,38 @@ Foam::scalar Foam::torqueModels::dennis::coeff
 }
 
 
+void Foam::torqueModels::dennis::prepare
+(
+    const scalar r,
+    const scalar I,
+    const scalar rho,
+    const scalar mu,
+    prepared& pd
+) const
+{
+    torqueModel::prepare(r, I, rho, mu, pd);
+    pd.coeffs[0] = 0.5*pow4(r)*sqrt(rho*mu)/I;
+    pd.coeffs[1] = 0.5*pow3(r)*mu/I;
+}
+
+
+Foam::scalar Foam::torqueModels::dennis::preparedRelaxationRate
+(
+    const scalar magOmegar,
+    const prepared& pd
+) const
+{
+    // The row of Table 1 from Re_pw computed as in coeff (the table jumps)
+    const scalar ReOmega = pd.rho*magOmegar*sqr(pd.r)/pd.mu;
+
+    scalar Cl1, Cl2;
+    coefficients(ReOmega, Cl1, Cl2);
+
+    return
+        (Cl1 == 0)
+      ? Cl2*pd.coeffs[1]
+      : Cl1*pd.coeffs[0]*sqrt(magOmegar) + Cl2*pd.coeffs[1];
+}
+
+
 // ************************************************************************* //

@@ -133,6 +133,26 @@ public:
             const scalar r,
             const scalar magOmegar
         ) const;
+
+        //- The slip-independent factors: k/I = C_l1 coeffs[0]
+        //  sqrt(|Omegar|) + C_l2 coeffs[1]
+        virtual void prepare
+        (
+            const scalar r,
+            const scalar I,
+            const scalar rho,
+            const scalar mu,
+            prepared& pd
+        ) const;
+
+        //- The rotational relaxation rate k/I from the prepared factors
+        //  (equal to round-off; the row of Table 1 chosen exactly as
+        //  coeff does)
+        virtual scalar preparedRelaxationRate
+        (
+            const scalar magOmegar,
+            const prepared& pd
+        ) const;
 };
 
 

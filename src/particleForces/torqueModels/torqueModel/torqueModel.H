@@ -157,6 +157,48 @@ public:
         {
             return coeff(rho, mu, r, magOmegar)/I;
         }
+
+        //- The slip-independent part of the torque on one body (radius r
+        //  of the sphere, moment of inertia I) in one gas state (rho, mu):
+        //  filled once by prepare(), then preparedRelaxationRate() for
+        //  any relative rotation
+        struct prepared
+        {
+            scalar r, I, rho, mu;
+
+            //- The model's own values (see the model's prepare)
+            scalar coeffs[2];
+        };
+
+        //- Prepare the slip-independent part; the base class stores the
+        //  inputs
+        virtual void prepare
+        (
+            const scalar r,
+            const scalar I,
+            const scalar rho,
+            const scalar mu,
+            prepared& pd
+        ) const
+        {
+            pd.r = r;
+            pd.I = I;
+            pd.rho = rho;
+            pd.mu = mu;
+            pd.coeffs[0] = pd.coeffs[1] = 0;
+        }
+
+        //- relaxationRate(rho, mu, r, magOmegar, I) from the prepared part
+        //  (equal to round-off; the base class calls relaxationRate:
+        //  bit-identical)
+        virtual scalar preparedRelaxationRate
+        (
+            const scalar magOmegar,
+            const prepared& pd
+        ) const
+        {
+            return relaxationRate(pd.rho, pd.mu, pd.r, magOmegar, pd.I);
+        }
 };
 
 

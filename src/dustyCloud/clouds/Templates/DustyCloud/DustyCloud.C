@@ -348,6 +348,7 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     drag_(nullptr),
     lift_(liftModel::New(properties_.subDict("lift"))),
     torque_(torqueModel::New(properties_.subDict("torque"))),
+    cellRates_(),
     cutDepth_(0),
     injection_(nullptr),
     wallInteraction_(nullptr),
@@ -376,6 +377,10 @@ Foam::DustyCloud<ParcelType>::DustyCloud
     }
 
     calcCellLengths();
+    if (gas_.interpolation() == frozenGas::interpolationType::cell)
+    {
+        cellRates_.setSize(mesh_.nCells());
+    }
     readState(newParameters);
 
     injection_.reset

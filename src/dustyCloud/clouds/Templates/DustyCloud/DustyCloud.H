@@ -148,6 +148,24 @@ private:
         autoPtr<liftModel> lift_;
         autoPtr<torqueModel> torque_;
 
+        //- The slip-independent parts of the rates of one particle size
+        //  and density in one gas state (the models' prepare)
+        struct preparedRates
+        {
+            //- The radius and density they were prepared for (-1: none)
+            scalar r = -1;
+            scalar rhop = -1;
+
+            dragModel::prepared drag;
+            liftModel::prepared lift;
+            torqueModel::prepared torque;
+        };
+
+        //- With cell interpolation (the gas of a cell is its cell value):
+        //  the prepared rates of each cell for the radius and density
+        //  last used there (prepared anew for another); empty otherwise
+        mutable List<preparedRates> cellRates_;
+
         //- Cut depth of cutPrism parcels (cloud-wide, from the injection)
         scalar cutDepth_;
 
@@ -180,6 +198,14 @@ private:
     // Private Member Functions
 
         void calcCellLengths();
+
+        //- Prepare the rates of parcel p in gas g
+        inline void prepareRates
+        (
+            const parcelType& p,
+            const frozenGas::state& g,
+            preparedRates& pr
+        ) const;
 
         //- Check the start time's state (a complete time must have one, made
         //  with the same inputs) and take over its counters and sums
@@ -281,10 +307,14 @@ public:
 
             //- Rates of the parcel's motion at velocity U and spin omega:
             //  drag rate k [1/s], Magnus acceleration aM [m/s^2] and
-            //  rotational rate kOmega [1/s] (see DustyParcel)
+            //  rotational rate kOmega [1/s] (see DustyParcel) in the gas
+            //  of cell celli (with cell interpolation: its cell value,
+            //  whose slip-independent parts are prepared once per cell and
+            //  particle size)
             inline void rates
             (
                 const parcelType& p,
+                const label celli,
                 const frozenGas::state& gas,
                 const vector& U,
                 const vector& omega,

@@ -68,9 +68,32 @@ inline Foam::scalar Foam::DustyCloud<ParcelType>::kineticEnergy
 
 
 template<class ParcelType>
+inline void Foam::DustyCloud<ParcelType>::prepareRates
+(
+    const parcelType& p,
+    const frozenGas::state& g,
+    preparedRates& pr
+) const
+{
+    // Forces of the volume-equivalent sphere (the paper's choice, sect. 4)
+    const scalar r = radius(p);
+
+    // Mass and moment of inertia of the volume-equivalent sphere
+    const scalar mEq = p.rho()*constant::mathematical::pi*4.0/3.0*r*r*r;
+
+    pr.r = r;
+    pr.rhop = p.rho();
+    drag_->prepare(r, p.rho(), g.rho, g.mu, g.a, pr.drag);
+    lift_->prepare(r, mEq, g.rho, g.mu, pr.lift);
+    torque_->prepare(r, 0.4*mEq*r*r, g.rho, g.mu, pr.torque);
+}
+
+
+template<class ParcelType>
 inline void Foam::DustyCloud<ParcelType>::rates
 (
     const parcelType& p,
+    const label celli,
     const frozenGas::state& g,
     const vector& U,
     const vector& omega,
@@ -79,21 +102,34 @@ inline void Foam::DustyCloud<ParcelType>::rates
     scalar& kOmega
 ) const
 {
-    // Forces of the volume-equivalent sphere (the paper's choice, sect. 4)
-    const scalar r = radius(p);
+    preparedRates local;
+    const preparedRates* pr = &local;
+    if (cellRates_.size())
+    {
+        preparedRates& cached = cellRates_[celli];
+        if (cached.r != radius(p) || cached.rhop != p.rho())
+        {
+            prepareRates(p, g, cached);
+        }
+        pr = &cached;
+    }
+    else
+    {
+        prepareRates(p, g, local);
+    }
+
     const vector Ur(g.U - U);
     const vector OmegaR(g.Omega - omega);
+    const scalar magUr = mag(Ur);
+    const scalar magOmegaR = mag(OmegaR);
 
-    k = drag_->relaxationRate(mag(Ur), r, p.rho(), g.rho, g.mu, g.a);
+    k = drag_->preparedRelaxationRate(magUr, pr->drag);
 
-    // Mass and moment of inertia of the volume-equivalent sphere
-    const scalar mEq = p.rho()*constant::mathematical::pi*4.0/3.0*r*r*r;
-
-    aM = lift_->force(g.rho, g.mu, r, Ur, OmegaR)/mEq;
+    aM = lift_->preparedAcceleration(Ur, magUr, OmegaR, magOmegaR, pr->lift);
 
     // The volume-equivalent sphere's rate k/I_eq; a non-spherical parcel
     // scales it to its principal axes' rates k/J_i (DustyParcel::move)
-    kOmega = torque_->relaxationRate(g.rho, g.mu, r, mag(OmegaR), 0.4*mEq*r*r);
+    kOmega = torque_->preparedRelaxationRate(magOmegaR, pr->torque);
 }
 
 

@@ -26,13 +26,13 @@ License
 template<class ParcelType>
 Foam::scalar Foam::DustyParcel<ParcelType>::courantLimitedStep
 (
-    const polyMesh& mesh,
+    const Vector<label>& solutionD,
     const scalar maxLength,
     const scalar dtRemaining
 ) const
 {
     vector Utrack(U_);
-    meshTools::constrainDirection(mesh, mesh.solutionD(), Utrack);
+    constrainDirection(solutionD, Utrack);
     const scalar magU = mag(Utrack);
     return magU*dtRemaining > maxLength ? maxLength/magU : dtRemaining;
 }
@@ -85,40 +85,29 @@ void Foam::DustyParcel<ParcelType>::bodyInertia
 
 
 template<class ParcelType>
-Foam::vector Foam::DustyParcel<ParcelType>::predictSpin
+Foam::vector Foam::DustyParcel<ParcelType>::predictBodySpin
 (
     const vector& J,
     const vector& kAxes,
     const vector& OmegaGas,
-    const scalar kOmega,
     const scalar t
 ) const
 {
     return
-        shape_
-      ? rigidBodyRotation::predict(J, kAxes, OmegaGas, omega_, orientation_, t)
-      : omega_ + kOmega*(OmegaGas - omega_)*t*phi1(t*kOmega);
+        rigidBodyRotation::predict(J, kAxes, OmegaGas, omega_, orientation_, t);
 }
 
 
 template<class ParcelType>
-void Foam::DustyParcel<ParcelType>::rotate
+void Foam::DustyParcel<ParcelType>::rotateBody
 (
     const vector& J,
     const vector& kAxes,
     const vector& OmegaGas,
-    const scalar kOmega,
     const scalar t
 )
 {
-    if (shape_)
-    {
-        rigidBodyRotation::step(J, kAxes, OmegaGas, omega_, orientation_, t);
-    }
-    else
-    {
-        omega_ += kOmega*(OmegaGas - omega_)*t*phi1(t*kOmega);
-    }
+    rigidBodyRotation::step(J, kAxes, OmegaGas, omega_, orientation_, t);
 }
 
 
@@ -135,16 +124,37 @@ void Foam::DustyParcel<ParcelType>::locateAt
     // The barycentric coordinates of x in the tets of the face of c whose
     // pyramid (apex: the cell centre) holds x; in the one where x is the
     // most inside, negative round-off clamped as particle's tracking does
-    const label facei = planes.pyramidFace(c, x, mesh.cellCentres()[c]);
-    const label nTets = mesh.faces()[facei].size() - 2;
+    const point& cc = mesh.cellCentres()[c];
+    const label facei = planes.pyramidFace(c, x, cc);
+    const face& f = mesh.faces()[facei];
+    const label nTets = f.size() - 2;
+
+    // The tets of tetIndices(c, facei, tetPti).tet(mesh), without its
+    // mesh look-ups per tet (tetIndices::faceTriIs: base point, then the
+    // tetPti-th edge of the face, reversed for the neighbour)
+    const pointField& points = mesh.points();
+    const label faceBasePtI = max(mesh.tetBasePtIs()[facei], label(0));
+    const bool owner = mesh.faceOwner()[facei] == c;
+    const point& basePt = points[f[faceBasePtI]];
 
     barycentric yBest(Zero);
     scalar minBest = -VGREAT;
     label tetPtBest = -1;
     for (label tetPti = 1; tetPti <= nTets; ++tetPti)
     {
-        const tetIndices ti(c, facei, tetPti);
-        const barycentric y(ti.tet(mesh).pointToBarycentric(x));
+        label facePtI = (tetPti + faceBasePtI) % f.size();
+        label faceOtherPtI = f.fcIndex(facePtI);
+        if (!owner)
+        {
+            Swap(facePtI, faceOtherPtI);
+        }
+        const barycentric y
+        (
+            tetPointRef
+            (
+                cc, basePt, points[f[facePtI]], points[f[faceOtherPtI]]
+            ).pointToBarycentric(x)
+        );
         const scalar m = cmptMin(y);
         if (m > minBest)
         {
@@ -226,10 +236,22 @@ bool Foam::DustyParcel<ParcelType>::move
     vector aM(Zero);
     label ratesCell = -1;
 
+    // The solution directions (a reduced-D mesh's others are constrained)
+    const Vector<label>& solutionD = mesh.solutionD();
+
     // The 2D mesh's correction of the position's drift out of the mesh
     // centre plane (round-off only: the displacement is in the plane),
-    // once per step
-    vector deviation(p.deviationFromMeshCentre());
+    // once per step (particle::deviationFromMeshCentre, its position kept
+    // for the first sub-step followed by position)
+    vector x0(p.position());
+    vector deviation(Zero);
+    if (cmptMin(mesh.geometricD()) == -1)
+    {
+        vector x0C(x0);
+        meshTools::constrainToMeshCentre(mesh, x0C);
+        deviation = x0 - x0C;
+    }
+    bool x0Valid = true;
 
     label nSubSteps = 0;
 
@@ -271,16 +293,18 @@ bool Foam::DustyParcel<ParcelType>::move
         const scalar h =
             courantLimitedStep
             (
-                mesh, maxCo*cloud.cellLength(celli), dtRemaining
+                solutionD, maxCo*cloud.cellLength(celli), dtRemaining
             );
 
         const frozenGas& fg = cloud.gas();
-        const frozenGas::state gas
-        (
-            cellInterpolation
-          ? fg.cellState(celli)
-          : fg.stateAt(p.coordinates(), p.currentTetIndices(), celli)
-        );
+        frozenGas::state interpolated;
+        if (!cellInterpolation)
+        {
+            interpolated =
+                fg.stateAt(p.coordinates(), p.currentTetIndices(), celli);
+        }
+        const frozenGas::state& gas =
+            cellInterpolation ? fg.cellState(celli) : interpolated;
 
         // Exponential midpoint: rates at the state predicted at h/2. The
         // predictor needs its rates to first order only: the previous
@@ -288,7 +312,7 @@ bool Foam::DustyParcel<ParcelType>::move
         // sect. 2)
         if (celli != ratesCell)
         {
-            cloud.rates(p, gas, U_, omega_, k, aM, kOmega);
+            cloud.rates(p, celli, gas, U_, omega_, k, aM, kOmega);
             ratesCell = celli;
         }
 
@@ -299,7 +323,7 @@ bool Foam::DustyParcel<ParcelType>::move
             predictSpin(J, kOmega*rateFactors, gas.Omega, kOmega, 0.5*h)
         );
 
-        cloud.rates(p, gas, Uh, omegah, k, aM, kOmega);
+        cloud.rates(p, celli, gas, Uh, omegah, k, aM, kOmega);
 
         const vector dU = k*(gas.U - U_) + aM;
 
@@ -307,7 +331,7 @@ bool Foam::DustyParcel<ParcelType>::move
         scalar phi1h, phi2h;
         phi12(h*k, phi1h, phi2h);
         vector s = U_*h + dU*(h*h)*phi2h;
-        meshTools::constrainDirection(mesh, mesh.solutionD(), s);
+        constrainDirection(solutionD, s);
         s -= deviation;
         deviation = Zero;
 
@@ -315,7 +339,7 @@ bool Foam::DustyParcel<ParcelType>::move
         {
             if (located)
             {
-                x = p.position();
+                x = x0Valid ? x0 : p.position();
                 c = celli;
                 located = false;
             }
@@ -361,6 +385,7 @@ bool Foam::DustyParcel<ParcelType>::move
         }
 
         const scalar sf0 = p.stepFraction();
+        x0Valid = false;
         const scalar remaining = p.trackToFace(s, h/trackTime);
 
         // Time actually used

@@ -155,12 +155,20 @@ protected:
         //- phi1(x) and phi2(x) together (one exponential)
         static inline void phi12(const scalar x, scalar& p1, scalar& p2);
 
+        //- Zero the components of d not in the solution directions (as
+        //  meshTools::constrainDirection, inline)
+        static inline void constrainDirection
+        (
+            const Vector<label>& solutionD,
+            vector& d
+        );
+
         //- The sub-step: dtRemaining, shortened so that the parcel moves at
         //  most maxLength (maxCo times its cell's length) in the solution
         //  directions
         scalar courantLimitedStep
         (
-            const polyMesh& mesh,
+            const Vector<label>& solutionD,
             const scalar maxLength,
             const scalar dtRemaining
         ) const;
@@ -199,7 +207,7 @@ protected:
 
         //- The first-order spin after t (the exponential midpoint's
         //  predictor), arguments as rotate's
-        vector predictSpin
+        inline vector predictSpin
         (
             const vector& J,
             const vector& kAxes,
@@ -211,12 +219,30 @@ protected:
         //- Spin and orientation over t: Euler's equations for a non-sphere
         //  (the body-axis rates kAxes), the scalar exponential step for a
         //  sphere (whose orientation is of no consequence: not turned)
-        void rotate
+        inline void rotate
         (
             const vector& J,
             const vector& kAxes,
             const vector& OmegaGas,
             const scalar kOmega,
+            const scalar t
+        );
+
+        //- predictSpin of a non-sphere (out of line)
+        vector predictBodySpin
+        (
+            const vector& J,
+            const vector& kAxes,
+            const vector& OmegaGas,
+            const scalar t
+        ) const;
+
+        //- rotate of a non-sphere (out of line)
+        void rotateBody
+        (
+            const vector& J,
+            const vector& kAxes,
+            const vector& OmegaGas,
             const scalar t
         );
 
