@@ -197,6 +197,45 @@ void Foam::DustyParcel<ParcelType>::locateAt
 
 
 template<class ParcelType>
+Foam::vector Foam::DustyParcel<ParcelType>::stationaryPosition() const
+{
+    const polyMesh& mesh = this->mesh();
+    if (mesh.moving())
+    {
+        return this->position();
+    }
+
+    // particle::position() (stationaryTetTransform() & coordinates())
+    // with the tet's points looked up once (tetIndices::faceTriIs): the
+    // same arithmetic, the same value
+    const label facei = this->tetFace();
+    const face& f = mesh.faces()[facei];
+    const label faceBasePtI = max(mesh.tetBasePtIs()[facei], label(0));
+    label facePtI = (this->tetPt() + faceBasePtI) % f.size();
+    label faceOtherPtI = f.fcIndex(facePtI);
+    if (mesh.faceOwner()[facei] != this->cell())
+    {
+        Swap(facePtI, faceOtherPtI);
+    }
+
+    const pointField& points = mesh.points();
+    const vector& a = mesh.cellCentres()[this->cell()];
+    const vector& b = points[f[faceBasePtI]];
+    const vector& c = points[f[facePtI]];
+    const vector& d = points[f[faceOtherPtI]];
+    const barycentric& y = this->coordinates();
+
+    return
+        vector
+        (
+            a.x()*y.a() + b.x()*y.b() + c.x()*y.c() + d.x()*y.d(),
+            a.y()*y.a() + b.y()*y.b() + c.y()*y.c() + d.y()*y.d(),
+            a.z()*y.a() + b.z()*y.b() + c.z()*y.c() + d.z()*y.d()
+        );
+}
+
+
+template<class ParcelType>
 template<class TrackCloudType>
 bool Foam::DustyParcel<ParcelType>::move
 (
@@ -243,7 +282,7 @@ bool Foam::DustyParcel<ParcelType>::move
     // centre plane (round-off only: the displacement is in the plane),
     // once per step (particle::deviationFromMeshCentre, its position kept
     // for the first sub-step followed by position)
-    vector x0(p.position());
+    vector x0(stationaryPosition());
     vector deviation(Zero);
     if (cmptMin(mesh.geometricD()) == -1)
     {

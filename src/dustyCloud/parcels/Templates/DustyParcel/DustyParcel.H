@@ -195,6 +195,10 @@ protected:
             const label c
         );
 
+        //- particle::position() on a stationary mesh, the tet's points
+        //  looked up once (the same value)
+        vector stationaryPosition() const;
+
         //- A non-sphere's principal moments of inertia per unit mass J
         //  (body frame) and the factors turning the rotational rate of the
         //  volume-equivalent sphere, k/I_eq, into the axes' rates k/J_i
