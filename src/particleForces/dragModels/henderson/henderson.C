@@ -114,7 +114,14 @@ Foam::dragModels::henderson::henderson(const dictionary& dict)
     sqrtHalfGamma_(sqrt(0.5*gamma_)),
     wallFactor_((3.65 - 1.53*TpByT_)/(1 + 0.353*TpByT_)),
     sqrtTpByT_(sqrt(TpByT_))
-{}
+{
+    // As CdSupersonic(Re, MachSup) computes them
+    const scalar S = MachSup*sqrtHalfGamma_;
+    const scalar S2 = sqr(S);
+    freeMolecularSup_ = 2 + 2/S2 + 1.058/S*sqrtTpByT_ - 1/sqr(S2);
+    continuumSup_ = 0.9 + 0.34/sqr(MachSup);
+    sqrtMachSup_ = sqrt(MachSup);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -247,7 +254,14 @@ Foam::scalar Foam::dragModels::henderson::preparedRelaxationRate
     }
     else
     {
-        CdRe = Cd(Re, Mach)*Re;
+        // Cd(Re, Mach) with CdSupersonic(Re, MachSup)'s slip-independent
+        // parts from the constructor (the same arithmetic)
+        const scalar Cd1 = CdSubsonic(Re, MachSub);
+        const scalar sqrtRe = sqrt(Re);
+        const scalar w = sqrtRe/(sqrtRe + 1.86*sqrtMachSup_);
+        const scalar Cd2 = w*continuumSup_ + (1 - w)*freeMolecularSup_;
+
+        CdRe = (Cd1 + (Mach - MachSub)/(MachSup - MachSub)*(Cd2 - Cd1))*Re;
     }
 
     return cf[2]*CdRe;

@@ -149,6 +149,12 @@ class henderson
         //- sqrt(Tp/T)
         const scalar sqrtTpByT_;
 
+        //- C_D^2's free-molecular and continuum parts at M = 1.75, and
+        //  sqrt(1.75) (the interpolated range's upper end)
+        scalar freeMolecularSup_;
+        scalar continuumSup_;
+        scalar sqrtMachSup_;
+
 
     // Private Member Functions
 
