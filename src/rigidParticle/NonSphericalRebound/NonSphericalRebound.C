@@ -116,14 +116,66 @@ inline void freeRate
     dq[3] = 0.5*(q[0]*oz + q[1]*oy - q[2]*ox);
 }
 
+//- Set the orientation of s from the nearly unit quaternion q (w, x, y,
+//  z): q normalised, the body-frame angular momentum taken as R^T Lw from
+//  the constant world one Lw (conserved exactly), and q turned in the body
+//  frame by the small rotation along Lb x Omega that brings the rotational
+//  energy back to its value (projection onto the invariant, which keeps
+//  the order of the method; Newton steps to round-off); nb from q
+inline void setOrientation
+(
+    flightState& s,
+    const scalar q[4],
+    const vector& invJm,
+    const vector& n
+)
+{
+    // |q|^2 = 1 + eps, eps ~ (|Omega| dt)^6/1000: 1/sqrt(1 + eps) by its
+    // series to round-off for |eps| <= 1e-4 (error 35/128 eps^4)
+    const scalar eps =
+        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
+    const scalar norm =
+        mag(eps) <= 1e-4
+      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
+      : 1/Foam::sqrt(1 + eps);
+
+    quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
+    vector Lb(invRotate(qn, s.Lw));
+    {
+        // One Newton step: the method's energy error (~1e-7 relative)
+        // falls to its square, below round-off
+        const vector Omega(cmul(invJm, Lb));
+        const scalar e = (Lb & Omega) - s.twoE;
+        const vector g(Lb ^ Omega);
+        const scalar g2 = magSqr(g);
+        // Lb' = Lb - delta x Lb changes 2E by -2 delta.(Lb x Omega); a
+        // correction far beyond the method's error (about 1e-6 rad at
+        // maxStepAngle 0.25; near a steady spin about a principal axis,
+        // where Lb x Omega vanishes) is not made
+        if (mag(e) > flightTolerance*s.twoE && g2 > VSMALL*s.twoE*s.twoE)
+        {
+            const vector halfDelta((0.25*e/g2)*g);
+            const scalar x = magSqr(halfDelta);
+            if (x <= 1e-6)
+            {
+                // 1/sqrt(1 + x) = 1 - x/2 + 3/8 x^2 to round-off, x <= 1e-6
+                const scalar cNorm = 1 + x*(-0.5 + 0.375*x);
+                const quaternion c(cNorm, cNorm*halfDelta);
+                qn = qn*c;
+                Lb = invRotate(c, Lb);
+            }
+        }
+    }
+    s.q = qn;
+    s.Lb = Lb;
+    s.nb = invRotate(s.q, n);
+}
+
+
 //- Advance torque-free flight by dt: the classical fourth-order
 //  Runge-Kutta method for Euler's equations and the orientation
-//  q' = 1/2 q (0, Omega); then q normalised, the body-frame angular
-//  momentum taken as R^T Lw from the constant world one Lw (conserved
-//  exactly), and q turned in the body frame by the small rotation along
-//  Lb x Omega that brings the rotational energy back to its value
-//  (projection onto the invariant, which keeps the fourth order; Newton
-//  steps to round-off).  Translation at the constant world velocity V
+//  q' = 1/2 q (0, Omega), then setOrientation.  Translation at the
+//  constant world velocity V
 inline void advance
 (
     flightState& s,
@@ -150,46 +202,7 @@ inline void advance
     freeRate(L, q, invJm, kL, kq);
     const scalar h6 = dt/6;
     for (int i = 0; i < 4; ++i) { q[i] = q0[i] + h6*(sq[i] + kq[i]); }
-    // |q|^2 = 1 + eps, eps ~ (|Omega| dt)^6/1000: 1/sqrt(1 + eps) by its
-    // series to round-off for |eps| <= 1e-4 (error 35/128 eps^4)
-    const scalar eps =
-        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
-    const scalar norm =
-        mag(eps) <= 1e-4
-      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
-      : 1/Foam::sqrt(1 + eps);
-
-    quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
-    vector Lb(invRotate(qn, s.Lw));
-    for (label iter = 0; iter < 4; ++iter)
-    {
-        const vector Omega(cmul(invJm, Lb));
-        const scalar e = (Lb & Omega) - s.twoE;
-        const vector g(Lb ^ Omega);
-        const scalar g2 = magSqr(g);
-        if (mag(e) <= flightTolerance*s.twoE || g2 <= VSMALL*s.twoE*s.twoE)
-        {
-            break;
-        }
-        // Lb' = Lb - delta x Lb changes 2E by -2 delta.(Lb x Omega); a
-        // correction far beyond the method's error (about 1e-6 rad at
-        // maxStepAngle 0.25; near a steady spin about a principal axis,
-        // where Lb x Omega vanishes) is not made
-        const vector halfDelta((0.25*e/g2)*g);
-        if (magSqr(halfDelta) > 1e-6)
-        {
-            break;
-        }
-        // 1/sqrt(1 + x) = 1 - x/2 + 3/8 x^2 to round-off for x <= 1e-6
-        const scalar x = magSqr(halfDelta);
-        const scalar cNorm = 1 + x*(-0.5 + 0.375*x);
-        const quaternion c(cNorm, cNorm*halfDelta);
-        qn = qn*c;
-        Lb = invRotate(c, Lb);
-    }
-    s.q = qn;
-    s.Lb = Lb;
-    s.nb = invRotate(s.q, n);
+    setOrientation(s, q, invJm, n);
 
     const scalar Vn = n & V;
     s.z += Vn*dt;
@@ -289,99 +302,201 @@ inline bool leftForGood
 }
 
 
-//- Lower bound of the gap over the coming flight:
-//    gap(t) >= z + Vn t - h(d0 + t d0') - B/2 t^2 =: g(t),
-//  h the support function (convex, positively homogeneous), d0 = -nb,
-//  d0' = d0 x Omega and B >= Rb |d''| (the sink's curvature bound): each
-//  point x of the body has x.d(t) <= x.(d0 + t d0') + B/2 t^2.  g is
-//  concave: above a level at both ends of an interval, it is above it
-//  throughout, and its chords lie below it
-struct gapBound
+//- Lower bound of the gap over the coming flight to third order:
+//    gap(t) >= z + Vn t - h(p(t)) - E t^3,  p(t) = d0 + t d0' + t^2/2 d0'',
+//  since x.d(t) <= x.p(t) + |x| sup|d'''| t^3/6 for each point x of the
+//  body (|x| <= Rb; E = Rb sup|d'''|/6).  Over [0, T] the curve p is the
+//  quadratic Bezier curve of the control points P0 = d0, P1 = d0 + T/2 d0',
+//  P2 = d0 + T d0' + T^2/2 d0'', so by the convexity of h
+//    h(p) <= (1 - u)^2 h(P0) + 2u(1 - u) h(P1) + u^2 h(P2),  u = t/T,
+//  and the bound is a cubic in u whose Bernstein coefficients, all above
+//  the level, prove it above the level over [0, T].  Where one vertex
+//  stays the lowest (e.g. the one that has just touched and leaves), the
+//  Bezier bound is exact: its own curvature enters, not a worst case over
+//  the body (the second-order bound z + Vn t - h(d0 + t d0') - B t^2/2,
+//  B >= Rb |d''|, before: twice as many minimum steps)
+struct taylorGapBound
 {
     const particleShape& shape;
     const bool sphere;
     const vector d0;
-    const vector dd0;
-    const scalar z, Vn, B;
+    const vector d1;
+    const vector d2;
+    const scalar z, Vn, h0, E;
 
-    gapBound
+    taylorGapBound
     (
         const particleShape& shape,
         const flightState& s,
+        const scalar gap,
         const scalar Vn,
         const vector& invJm,
-        const scalar B
+        const scalar E
     )
     :
         shape(shape),
         sphere(shape.type() == particleShape::shapeType::sphere),
         d0(-s.nb),
-        dd0(d0 ^ cmul(invJm, s.Lb)),
+        d1(d0 ^ cmul(invJm, s.Lb)),
+        d2
+        (
+            (d1 ^ cmul(invJm, s.Lb))
+          + (d0 ^ cmul(invJm, s.Lb ^ cmul(invJm, s.Lb)))
+        ),
         z(s.z),
         Vn(Vn),
-        B(B)
+        h0(s.z - gap),
+        E(E)
     {}
 
-    scalar operator()(const scalar t) const
+    scalar h(const vector& d) const
     {
-        const vector d(d0 + t*dd0);
-        return
-            z + Vn*t - 0.5*B*t*t
-          - (sphere ? shape.a()*mag(d) : shape.supportDistance(d));
+        return sphere ? shape.a()*mag(d) : shape.supportDistance(d);
+    }
+
+    //- The smallest of the Bernstein coefficients b1, b2, b3 of the bound
+    //  over [0, T] (above a level thr: the gap stays above thr over
+    //  [0, T] if also b0 = gap > thr) and the bound at T, gEnd = b3
+    scalar margin(const scalar T, scalar& gEnd) const
+    {
+        const scalar h1 = h(d0 + (0.5*T)*d1);
+        const scalar h2 = h(d0 + T*(d1 + (0.5*T)*d2));
+        const scalar VT = Vn*T;
+        gEnd = z + VT - h2 - E*T*T*T;
+        const scalar b1 = z + (VT - h0 - 2*h1)/3;
+        const scalar b2 = z + (2*VT - 2*h1 - h2)/3;
+        return min(min(b1, b2), gEnd);
     }
 };
 
 
-//- The longest step (up to dtMax) over which the lower bound g of the gap
-//  (gapBound) cannot fall below thr: g(dtMax) if it is above thr, else
-//  the crossings of thr by chords of g (safe by concavity: regula falsi
-//  from the left)
-inline scalar safeStep
+//- The longest step (up to dtMax) over which the third-order bound
+//  (taylorGapBound) proves the gap above thr: dtMax, or the best of two
+//  bisections (each candidate proven on its own interval)
+inline scalar taylorSafeStep
 (
-    const gapBound& g,
+    const taylorGapBound& g,
     const scalar gap,
     const scalar thr,
     const scalar dtMax,
-    const scalar gHi0
+    const scalar mMax
 )
 {
-    const scalar g0 = gap - thr;
-    if (!(g0 > 0))
+    const scalar m0 = gap - thr;
+    if (!(m0 > 0))
     {
         return 0;
     }
-    scalar hi = dtMax;
-    scalar gHi = gHi0 - thr;
-    if (gHi >= 0)
+    const scalar mHi0 = mMax - thr;
+    if (mHi0 > 0)
     {
-        return hi;
+        return dtMax;
     }
-    scalar lo = 0, gLo = g0;
+    // Bisection (regula falsi fails just after a touch, where the margin
+    // at 0 is only eps)
+    scalar lo = 0, hi = dtMax;
     for (label iter = 0; iter < 2; ++iter)
     {
-        const scalar t = lo + (hi - lo)*gLo/(gLo - gHi);
-        const scalar gt = g(t) - thr;
-        if (gt < 0)
+        const scalar t = 0.5*(lo + hi);
+        scalar gEnd;
+        if (g.margin(t, gEnd) > thr)
         {
-            // Round-off: the chord's crossing is safe by concavity
-            break;
+            lo = t;
         }
-        lo = t;
-        gLo = gt;
+        else
+        {
+            hi = t;
+        }
     }
     return lo;
 }
 
 
-//- Locate a touch within the step of length dt from s0 that ended below
-//  the wall (f = gap - target < 0 at its end): first guess the root of
-//  the cubic Hermite interpolant of the height of the lowest point at the
-//  step's end, x, over the step (values and rates of z + x.nb at both
-//  ends: smooth, where the gap has kinks when the lowest vertex changes),
-//  then Newton on the step length (the gap's rate is the lowest point's
-//  normal velocity), safeguarded by the bracket [lo, hi] with a bisection
-//  where Newton leaves it.  Leaves s at the touch; returns the number of
-//  steps taken
+//- The orientation over a free-flight step as the quintic Hermite
+//  interpolant of the quaternion from its values, rates and second rates
+//  at both ends (q' = 1/2 q (0, Omega), q'' = 1/2 q' (0, Omega) + 1/2 q
+//  (0, dOmega/dt), dOmega/dt = J^-1 (Lb x Omega)): error of sixth order in
+//  the step, far below the fourth-order method's, so a state inside the
+//  step costs a polynomial instead of a new Runge-Kutta step
+struct stepInterpolant
+{
+    scalar c[6][4];
+
+    static void rates
+    (
+        const flightState& s,
+        const vector& invJm,
+        const scalar dt,
+        scalar q[4],
+        scalar v[4],
+        scalar a[4]
+    )
+    {
+        const scalar L[3] = {s.Lb.x(), s.Lb.y(), s.Lb.z()};
+        q[0] = s.q.w();
+        q[1] = s.q.v().x();
+        q[2] = s.q.v().y();
+        q[3] = s.q.v().z();
+        scalar dL[3], dq[4];
+        freeRate(L, q, invJm, dL, dq);
+        // dq'' = 1/2 dq (0, Omega) + 1/2 q (0, J^-1 dL): freeRate's q part
+        // is linear in q and in Omega
+        scalar unused[3], ddq1[4], ddq2[4];
+        freeRate(L, dq, invJm, unused, ddq1);
+        freeRate(dL, q, invJm, unused, ddq2);
+        for (int i = 0; i < 4; ++i)
+        {
+            v[i] = dt*dq[i];
+            a[i] = dt*dt*(ddq1[i] + ddq2[i]);
+        }
+    }
+
+    stepInterpolant
+    (
+        const flightState& s0,
+        const flightState& s1,
+        const vector& invJm,
+        const scalar dt
+    )
+    {
+        scalar p0[4], v0[4], a0[4], p1[4], v1[4], a1[4];
+        rates(s0, invJm, dt, p0, v0, a0);
+        rates(s1, invJm, dt, p1, v1, a1);
+        for (int i = 0; i < 4; ++i)
+        {
+            const scalar d = p1[i] - p0[i];
+            c[0][i] = p0[i];
+            c[1][i] = v0[i];
+            c[2][i] = 0.5*a0[i];
+            c[3][i] = 10*d - 6*v0[i] - 4*v1[i] - 1.5*a0[i] + 0.5*a1[i];
+            c[4][i] = -15*d + 8*v0[i] + 7*v1[i] + 1.5*a0[i] - a1[i];
+            c[5][i] = 6*d - 3*v0[i] - 3*v1[i] - 0.5*a0[i] + 0.5*a1[i];
+        }
+    }
+
+    //- The (nearly unit) quaternion at the fraction u of the step
+    void operator()(const scalar u, scalar q[4]) const
+    {
+        for (int i = 0; i < 4; ++i)
+        {
+            q[i] =
+                c[0][i] + u*(c[1][i] + u*(c[2][i] + u*(c[3][i]
+              + u*(c[4][i] + u*c[5][i]))));
+        }
+    }
+};
+
+
+//- Locate a touch within the step of length dt from s0 to s that ended
+//  below the wall (f = gap - target < 0 at its end) on the step's
+//  interpolant (stepInterpolant): first guess the root of the cubic
+//  Hermite interpolant of the height of the lowest point at the step's
+//  end, x, over the step (values and rates of z + x.nb at both ends:
+//  smooth, where the gap has kinks when the lowest vertex changes), then
+//  Newton on the step length (the gap's rate is the lowest point's normal
+//  velocity), safeguarded by the bracket [lo, hi] with a bisection where
+//  Newton leaves it.  Leaves s at the touch (the interpolant's orientation
+//  set by setOrientation); returns the number of iterations
 label locateTouch
 (
     const particleShape& shape,
@@ -430,12 +545,21 @@ label locateTouch
             tau = 0.5*dt;
         }
     }
+
+    const stepInterpolant qi(s0, s, invJm, dt);
+    scalar q[4];
     for (label iter = 0; iter < 100; ++iter)
     {
-        s = s0;
-        advance(s, tau, invJm, n, V);
         ++nSteps;
-        f = s.z - shape.supportDistance(-s.nb) - target;
+        qi(tau/dt, q);
+        const scalar norm =
+            1/Foam::sqrt(q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3]);
+        const quaternion qn
+        (
+            norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3])
+        );
+        const vector nb(invRotate(qn, n));
+        f = s0.z + Vn*tau - shape.supportDistance(-nb) - target;
         if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
         {
             break;
@@ -449,9 +573,9 @@ label locateTouch
             hi = tau;
         }
 
-        const vector Omega(cmul(invJm, s.Lb));
-        const vector x(shape.supportPoint(-s.nb));
-        const scalar rate = Vn + (x & (s.nb ^ Omega));
+        const vector Omega(cmul(invJm, invRotate(qn, s0.Lw)));
+        const vector x(shape.supportPoint(-nb));
+        const scalar rate = Vn + (x & (nb ^ Omega));
         scalar next = (rate < 0) ? tau - f/rate : -1;
         if (!(next > lo && next < hi))
         {
@@ -459,6 +583,13 @@ label locateTouch
         }
         tau = next;
     }
+
+    s = s0;
+    setOrientation(s, q, invJm, n);
+    s.z += Vn*tau;
+    s.t += tau;
+    s.displacement += tau*V;
+
     return nSteps;
 }
 
@@ -565,6 +696,58 @@ struct contactEquations
     {
         tangential(x, T1, T2);
         return Knn*x + Knt1*T1 + Knt2*T2 - dvc;
+    }
+
+    //- Newton's method on the cubic F(s) = det M(s) f(s) (M the matrix
+    //  of the tangential equations, positive definite for s >= 0, so F
+    //  and f have the same roots s > 0) from the frictionless value; the
+    //  tangential change then from s.  True if converged to s > 0
+    bool newton
+    (
+        const scalar tolerance,
+        const label maxIterations,
+        scalar& s,
+        scalar& T1,
+        scalar& T2,
+        label& nIterations
+    ) const
+    {
+        // lambda = k s, M = I + h s Ktt, h = k/2; det M = 1 + D1 s + D2 s^2;
+        // det M T = adj(M) r, r = -k s (g + 1/2 Ktn s): N1 s + N2 s^2 + N3 s^3
+        const scalar k = Cf/magVc;
+        const scalar h = 0.5*k;
+        const scalar D1 = h*(K11 + K22);
+        const scalar D2 = h*h*(K11*K22 - K12*K12);
+        const scalar a1 = -k*g1;
+        const scalar b1 = -k*(0.5*Ktn1 + h*K22*g1) + k*h*K12*g2;
+        const scalar c1 = 0.5*k*h*(K12*Ktn2 - K22*Ktn1);
+        const scalar a2 = -k*g2;
+        const scalar b2 = -k*(0.5*Ktn2 + h*K11*g2) + k*h*K12*g1;
+        const scalar c2 = 0.5*k*h*(K12*Ktn1 - K11*Ktn2);
+        // F = det M (Knn s - dvc) + Knt1 (det M T1) + Knt2 (det M T2)
+        const scalar F0 = -dvc;
+        const scalar F1 = Knn - D1*dvc + Knt1*a1 + Knt2*a2;
+        const scalar F2 = D1*Knn - D2*dvc + Knt1*b1 + Knt2*b2;
+        const scalar F3 = D2*Knn + Knt1*c1 + Knt2*c2;
+
+        s = dvc/Knn;
+        for (label iter = 1; iter <= maxIterations; ++iter)
+        {
+            nIterations = iter;
+            const scalar F = F0 + s*(F1 + s*(F2 + s*F3));
+            const scalar dF = F1 + s*(2*F2 + 3*s*F3);
+            if (!(dF > 0))
+            {
+                return false;
+            }
+            const scalar ds = F/dF;
+            s -= ds;
+            if (mag(ds) <= tolerance*mag(s))
+            {
+                return s > 0 && tangential(s, T1, T2);
+            }
+        }
+        return false;
     }
 
     //- Successive substitution s <- G(s) from the frictionless value,
@@ -800,12 +983,21 @@ bool Foam::NonSphericalRebound::contact
         );
 
         scalar s = 0, T1 = 0, T2 = 0;
-        converged = eqs.substitution
+        converged = eqs.newton
         (
             tolerance_, maxIterations_, s, T1, T2, nIterations
         );
+        if (!converged)
+        {
+            // Where Newton fails (a non-positive slope on the way, no
+            // convergence, or s <= 0): the secant-accelerated substitution
+            converged = eqs.substitution
+            (
+                tolerance_, maxIterations_, s, T1, T2, nIterations
+            );
+        }
 
-        // Where substitution does not contract (or lands on s <= 0, a
+        // Where neither converges (or substitution lands on s <= 0, a
         // pulling wall): the root with s > 0 by regula falsi
         if (!converged || !(s > 0))
         {
@@ -833,18 +1025,23 @@ Foam::scalar Foam::NonSphericalRebound::flightStep
     const scalar Vn,
     const vector& invJm,
     const scalar omegaMax,
-    const scalar Rb
+    const scalar Rb,
+    scalar& dtMin,
+    scalar& dtCap
 ) const
 {
     // The rate bound: |Omega| now with a 20% margin for its change over
     // the step, at most omegaMax, times the bounding radius
     const scalar omegaBound = min(omegaMax, 1.2*mag(cmul(invJm, Lb)));
     const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
-    const scalar dtMin = minStepFraction_*Rb/approachBound;
+    dtMin = minStepFraction_*Rb/approachBound;
     scalar dt = max(max(gap, 0)/approachBound, dtMin);
+    dtCap = GREAT;
     if (omegaBound > 0)
     {
-        dt = min(dt, maxStepAngle_/omegaBound);
+        dtCap = maxStepAngle_/omegaBound;
+        dt = min(dt, dtCap);
+        dtMin = min(dtMin, dtCap);
     }
     return dt;
 }
@@ -888,10 +1085,10 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
     scalar omegaMax = maxAngularSpeed(s.Lb, invJm);
 
-    // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb, has
-    // |d''| <= |Omega|^2 + |dOmega/dt| <= omegaMax^2 (1 + kappa/sqrt(3))
-    // (Euler's equations: dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k),
-    // with a margin for the discrete rotation of a step
+    // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
+    // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
+    // |dOmega/dt| <= kappa omegaMax^2/sqrt(3), |d2Omega/dt2| <= kappa^2
+    // omegaMax^3, so
     scalar kappa = 0;
     for (direction i = 0; i < 3; ++i)
     {
@@ -901,28 +1098,38 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             mag(Jm[(i + 1) % 3] - Jm[(i + 2) % 3])*invJm[i]
         );
     }
-    const scalar sinkCurvature = 1.25*(1 + kappa/Foam::sqrt(3.0));
+    // |d'''| <= |Omega| |d''| + 2 |d'| |dOmega/dt| + |d2Omega/dt2|
+    // <= omegaMax^3 (1 + sqrt(3) kappa + kappa^2), with a margin for the
+    // discrete rotation of a step
+    const scalar sinkJerk =
+        1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
+
+    // The lowest point after a contact, if it no longer approaches the
+    // wall (no new contact there: the test contact() would make first)
+    bool leaving = false;
 
     for (;;)
     {
         const scalar gap = s.z - shape.supportDistance(-s.nb);
 
         // Touching: a contact if the lowest point approaches the wall
-        if (gap <= eps)
+        if (gap <= eps && !leaving)
         {
             vector Vb(invRotate(s.q, V));
             const vector Vb0(Vb);
             label nIter = 0;
             bool contactConverged = true;
+            const vector r(shape.contactPoint(s.nb));
             if
             (
                 contact
                 (
-                    shape.contactPoint(s.nb), s.nb, invJm, Vb, s.Lb,
-                    nIter, contactConverged
+                    r, s.nb, invJm, Vb, s.Lb, nIter, contactConverged
                 )
             )
             {
+                const vector Vc(Vb + (cmul(invJm, s.Lb) ^ r));
+                leaving = !((s.nb & Vc) < -approachTolerance*mag(Vc));
                 V += rotate(s.q, Vb - Vb0);
                 ++result.nContacts;
                 result.converged = result.converged && contactConverged;
@@ -940,6 +1147,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             }
         }
 
+        leaving = false;
         const scalar Vn = n & V;
 
         if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
@@ -950,9 +1158,14 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         // The lower bound of the gap over the longest step
         const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
-        const gapBound g(shape, s, Vn, invJm, sinkCurvature*sqr(omegaMax)*Rb);
-        const scalar gMax = g(dtMax);
-        if (Vn > 0 && gap >= 0 && gMax > 0)
+        const taylorGapBound g
+        (
+            shape, s, gap, Vn, invJm,
+            sinkJerk*pow3(omegaMax)*Rb/6
+        );
+        scalar gMax = 0;
+        const scalar mMax = g.margin(dtMax, gMax);
+        if (Vn > 0 && gap >= 0 && mMax > 0)
         {
             // Looking ahead: no touch over [0, dtMax] (g concave and
             // positive at both ends), and none after it by the bound of
@@ -984,10 +1197,16 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         // that is leaving the wall is never found again
         const scalar floor = min(gap, 0);
 
-        scalar dt = flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb);
+        scalar dtMin = 0, dtCap = 0;
+        scalar dt =
+            flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb, dtMin, dtCap);
         if (omegaMax > 0)
         {
-            dt = max(dt, safeStep(g, gap, floor - eps, dtMax, gMax));
+            const scalar safe =
+                taylorSafeStep(g, gap, floor - eps, dtMax, mMax);
+            // Proven free of touches over [0, safe]; at most one minimum
+            // step beyond it unproven, as a minimum step from anywhere
+            dt = max(dt, min(safe + dtMin, dtCap));
         }
         const flightState s0(s);
         advance(s, dt, invJm, n, V);

@@ -30,12 +30,14 @@ Description
            dv_c = -(1 + a_n) v_c^-
     with v the component along the wall normal n (from the wall into the
     gas, so v_c^- < 0 towards the wall), u, w tangential.  Eqs. (3)-(5)
-    are nonlinear through 0.5 du_c: they are solved by successive
-    substitution on the normal velocity change dv_p (for a given dv_p the
-    tangential equations are linear in du_p, dw_p and solved exactly),
-    starting from the frictionless value and accelerated by the secant
-    method on the same fixed point, until the relative change is below
-    'tolerance'.  Where that does not converge within 'maxIterations', or
+    are nonlinear through 0.5 du_c: for a given normal velocity change
+    dv_p the tangential equations are linear in du_p, dw_p (a 2x2 system
+    M(dv_p)), so the normal equation times det M is a cubic in dv_p, solved
+    by Newton's method from the frictionless value until the relative
+    change is below 'tolerance' (det M > 0 for dv_p >= 0: the same roots).
+    Where that fails, successive substitution on dv_p accelerated by the
+    secant method is tried.  Where neither converges within
+    'maxIterations', or
     lands on dv_p <= 0 (a wall pulling the body, which the equations admit
     and which gains energy), the root with dv_p > 0 is bracketed (the
     residual is negative at dv_p = 0 and grows like the Schur complement of
@@ -77,31 +79,36 @@ Description
     (conserved exactly), and q is turned in the body frame by the small
     rotation along L_b x Omega that brings the rotational energy back to
     its value (projection onto the invariant, which keeps the fourth
-    order; Newton steps to round-off, ~1e-15).  The body's height above
-    the wall is followed with the longest of: (i) the time the lowest
-    point needs to reach the wall at the largest rate it can have
-    (conservative advancement: |V_n| plus 1.2 |Omega| (at most omega_max)
-    times the bounding radius); (ii) the time to move minStepFraction of
-    the bounding radius at that rate; (iii) the longest step, up to
-    maxStepAngle/omega_max, over which the concave lower bound of the gap
-        g(t) = z + V_n t - h(d0 + t d0') - B/2 t^2
-    (h the support function, d0 = -n_b, d0' = d0 x Omega, B = 1.25
-    omega_max^2 (1 + kappa/sqrt(3)) Rb bounds Rb |d''| by Euler's
-    equations, kappa = max |J_j - J_k|/J_i) stays above the touch level
-    (chords of g, safe by concavity); (i) and (ii) at most
-    maxStepAngle/min(omega_max, 1.2 |Omega|).  A penetration deeper than
-    contactTolerance times the bounding radius at the end of a step is
-    located by Newton's method on the step length (bracketed), from the
-    root of the cubic Hermite interpolant of the height of the step's
-    final lowest point, and the impulse is applied there.  A touch that dips in and out of
-    the wall within one minimum step (depth below ~minStepFraction^2/8 of
-    the bounding radius, grazing) can be missed; the final state is
-    always outside the wall and moving away (or reported as not
-    separated).  Against a fine reference (minStepFraction 0.005,
-    maxStepAngle 0.02, contactTolerance 1e-9: benchmarks/README.md,
-    section Rebound) the defaults shift the mean v of the ellipsoid at
-    30 deg by -1.2e-6 (the mid-point rule before: -2.8e-5).  The number of
-    contacts is reported.
+    order; one Newton step, ~1e-15).  The body's height above the wall is
+    followed with the longest of: (i) the time the lowest point needs to
+    reach the wall at the largest rate it can have (conservative
+    advancement: |V_n| plus 1.2 |Omega| (at most omega_max) times the
+    bounding radius); (ii) the time dt_min to move minStepFraction of the
+    bounding radius at that rate; (iii) the longest step T, up to
+    maxStepAngle/omega_max, over which the third-order lower bound of the
+    gap
+        g(t) = z + V_n t - h(d0 + t d0' + t^2/2 d0'') - E t^3
+    (h the support function, d0 = -n_b, d0' = d0 x Omega, d0'' from
+    Euler's equations, E = 1.25 omega_max^3 (1 + sqrt(3) kappa + kappa^2)
+    Rb/6 bounds Rb |d'''|/6, kappa = max |J_j - J_k|/J_i) stays above the
+    touch level, proven by the Bernstein coefficients of its Bezier bound
+    on [0, T] (h convex), followed by at most dt_min beyond T (unproven,
+    as a minimum step); (i) and (ii) at most maxStepAngle/min(omega_max,
+    1.2 |Omega|).  A penetration deeper than contactTolerance times the
+    bounding radius at the end of a step is located by Newton's method on
+    the step length (bracketed), from the root of the cubic Hermite
+    interpolant of the height of the step's final lowest point, on the
+    quintic Hermite interpolant of the step's quaternion (values, rates and
+    second rates at both ends: sixth order, no new Runge-Kutta steps), and
+    the impulse is applied there.  A touch that dips in and out of the
+    wall within one minimum step (depth below ~minStepFraction^2/8 of the
+    bounding radius, grazing) can be missed; the final state is always
+    outside the wall and moving away (or reported as not separated).
+    Against a fine reference (minStepFraction 0.005, maxStepAngle 0.02,
+    contactTolerance 1e-9: benchmarks/README.md, section Rebound) the
+    defaults of the kernel before the third-order bound shifted the mean v
+    of the ellipsoid at 30 deg by -1.2e-6 (the mid-point rule before:
+    -2.8e-5).  The number of contacts is reported.
 
     Frames and orientation: U, omega and wallNormal are in the world
     frame; the quaternion q maps body to world coordinates
@@ -189,7 +196,8 @@ struct reboundResult
     //- Number of free-flight steps taken
     label nFlightSteps = 0;
 
-    //- Number of extra steps taken to locate touches
+    //- Number of iterations (evaluations of a step's interpolant) taken
+    //  to locate touches
     label nRootSteps = 0;
 };
 
@@ -250,9 +258,10 @@ private:
         ) const;
 
         //- Free-flight step of conservative advancement: no longer than
-        //  the lowest point needs to reach the wall, within [dtMin, dtMax]
+        //  the lowest point needs to reach the wall, within [dtMin, dtCap]
         //  (see Description; rebound() takes the longer of it and the step
-        //  of the gap's lower bound).  Lb: angular momentum per unit mass
+        //  of the gap's lower bound plus dtMin, at most dtCap; both are
+        //  returned).  Lb: angular momentum per unit mass
         //  (body frame), gap: height of the lowest point, Vn: normal
         //  velocity of the centre, omegaMax: the largest |Omega| of the
         //  torque-free motion, Rb: bounding radius
@@ -263,7 +272,9 @@ private:
             const scalar Vn,
             const vector& invJm,
             const scalar omegaMax,
-            const scalar Rb
+            const scalar Rb,
+            scalar& dtMin,
+            scalar& dtCap
         ) const;
 
 

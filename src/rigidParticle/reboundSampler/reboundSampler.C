@@ -188,17 +188,32 @@ void Foam::reboundSampler::sampleBlock
 
     const bool sphere = type == particleShape::shapeType::sphere;
 
+    // A sphere's rebound does not depend on its orientation, and its size
+    // and impact are the same in every trial (the population draws nothing
+    // for it): the closed form once per block (the general code's result
+    // to ~1e-15, tests/unit/Test-rigidParticle), no orientation drawn
+    bool sphereClosed = false;
+    vector sphereU(U0), sphereOmega(omega_);
+    reboundResult sphereResult;
+    if (sphere)
+    {
+        sphereClosed = sphereRebound
+        (
+            population_.sample(type, rnd), sphereU, sphereOmega, sphereResult
+        );
+    }
+
     for (label trial = 0; trial < nHere; ++trial)
     {
         const particleShape shape(population_.sample(type, rnd));
         vector U(U0);
         vector omega(omega_);
         reboundResult r;
-        if (sphere && sphereRebound(shape, U, omega, r))
+        if (sphereClosed)
         {
-            // A sphere's rebound does not depend on its orientation: the
-            // closed form (the general code's result to ~1e-15,
-            // tests/unit/Test-rigidParticle), no orientation drawn
+            U = sphereU;
+            omega = sphereOmega;
+            r = sphereResult;
         }
         else
         {
