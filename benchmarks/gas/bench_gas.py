@@ -538,8 +538,25 @@ LUSGS_ENTRY = "LUSGS { omega 1; nSweeps 2; }"
 """The implicit step as system/levelControls gives it to medium and finer."""
 
 
-def run_cold(level: str, solver: str, max_minutes: float, lusgs: bool) -> dict:
-    """One cold run (Billig start) of ``level`` with ``solver``, stopped by the monitors or after ``max_minutes``."""
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU seconds of a running process (/proc/<pid>/stat)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def _last_monitors(case: Path) -> dict[str, float]:
+    """The last row of the stop criterion's solutionChange.dat: iteration, change per field, monitors."""
+    dat = next((case / "postProcessing" / "steadyState").glob("*/solutionChange.dat"), None)
+    if dat is None:
+        return {}
+    lines = [line for line in dat.read_text().splitlines() if line.strip()]
+    header = [line for line in lines if line.startswith("#")][-1].lstrip("#").split()
+    return dict(zip(header, (float(x) for x in lines[-1].split())))
+
+
+def run_cold(level: str, solver: str, max_minutes: float, lusgs: bool, max_cpu_s: float | None = None) -> dict:
+    """One cold run (Billig start) of ``level`` with ``solver``, stopped by the monitors, after
+    ``max_minutes`` of wall time or after ``max_cpu_s`` CPU seconds of the solver."""
     name = f"implicit-{level}-{solver}{'-lusgs' if lusgs else ''}"
     case = fresh_case(name)
     sh(["./Allrun.pre", "-level", level, "-cold"], cwd=case)
@@ -552,14 +569,17 @@ def run_cold(level: str, solver: str, max_minutes: float, lusgs: bool) -> dict:
     start = time.perf_counter()
     with open(log, "w") as out:
         proc = subprocess.Popen([solver], cwd=case, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
-        try:
-            proc.wait(timeout=60 * max_minutes)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGINT)  # v1912 writes no time on SIGINT: the last write counts
-            proc.wait()
+        deadline = start + 60 * max_minutes
+        while proc.poll() is None:
+            if time.perf_counter() > deadline or (max_cpu_s is not None and _cpu_seconds(proc.pid) > max_cpu_s):
+                os.killpg(proc.pid, signal.SIGINT)  # v1912 writes no time on SIGINT: the last write counts
+                proc.wait()
+                break
+            time.sleep(5)
     wall = time.perf_counter() - start
     times = [p.name for p in case.iterdir() if p.is_dir() and _number(p.name) and float(p.name) > 0]
-    row = {"level": level, "solver": solver, "update": ti.read_text().strip(), "wall_s": wall, "case": str(case)}
+    row = {"level": level, "solver": solver, "update": ti.read_text().strip(), "wall_s": wall, "case": str(case),
+           "at_stop": _last_monitors(case)}
     if times:
         row.update(asdict(summarize(case, log=log)))
     else:
@@ -656,6 +676,8 @@ def main() -> None:
     p.add_argument("-stock-cached", nargs="*", default=[],
                    help="levels whose stock run is the project cache's forward-Euler entry (bit-identical to stock)")
     p.add_argument("-max-minutes", type=float, default=30)
+    p.add_argument("-max-cpu-seconds", type=float, default=None,
+                   help="stop a run after this many CPU seconds of its solver (a budget, e.g. 5x the implicit chain's)")
     p.add_argument("-stock-only", action="store_true",
                    help="run only stock on -stock-levels (the implicit answer is the cache's sequenced entry)")
     sub.add_parser("table")
@@ -695,7 +717,7 @@ def main() -> None:
             runs = (["rhoCentralFoam"] if level in args.stock_levels and stock is None else []) + \
                 ([] if args.stock_only else ["dustyCentralFoam"])
             for solver in runs:
-                r = run_cold(level, solver, args.max_minutes, args.lusgs)
+                r = run_cold(level, solver, args.max_minutes, args.lusgs, args.max_cpu_seconds)
                 old[(level, solver, "LUSGS" in r["update"])] = r
                 save("implicit", list(old.values()))
     elif args.cmd == "grid-study":

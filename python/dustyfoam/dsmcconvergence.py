@@ -112,8 +112,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m dustyfoam.dsmcconvergence", description=__doc__.splitlines()[0])
     parser.add_argument("--runs", nargs="+", type=parse_run,
                         default=[parse_run(r) for r in ("medium:1e-7", "medium:5e-8", "medium:2.5e-8", "coarse:1e-7",
-                                                        "paper:1e-7")],
-                        help="level:deltaT pairs (default: medium at 0.1, 0.05, 0.025 us; coarse and paper at 0.1 us)")
+                                                        "coarse:5e-8")],
+                        help="level:deltaT pairs (default: medium at 0.1, 0.05, 0.025 us; coarse at 0.1, 0.05 us)")
     parser.add_argument("--shape", default="sphere", choices=("sphere", "ellipsoid", "cutPrism", "prism"))
     parser.add_argument("--seeds", type=int, default=4)
     parser.add_argument("--parcels", type=int, default=3000, help="default: the claims' collisional runs' 3000")
