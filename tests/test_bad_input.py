@@ -146,6 +146,8 @@ CYLINDER_ROWS = [
     Row("rebound unknown friction", CP, "rebound", "{ friction sticky; }", ("sticky",)),
     Row("dsmc apn above 1", CP, "apn", "1.5", ("apn",), also=(("collisionModel", "dsmc"),)),
     Row("dsmc apt below -1", CP, "apt", "-2", ("apt",), also=(("collisionModel", "dsmc"),)),
+    Row("dsmc maxCourant negative", CPROPS, "dsmcCoeffs/maxCourant", "-0.5", ("maxCourant", "-0.5"),
+        also=(("collisionModel", "dsmc"),)),
 ]
 
 

@@ -12,13 +12,16 @@ from dustyfoam import gaslevels as G
 from dustyfoam.gascase import GasCacheError
 
 
-def test_run_is_level_and_time_step() -> None:
-    assert D.parse_run("medium:2.5e-8") == ("medium", 2.5e-8)
+def test_run_is_level_time_step_and_courant_bound() -> None:
+    assert D.parse_run("medium:2.5e-8") == ("medium", 2.5e-8, None)
+    assert D.parse_run("coarse:1e-7:0") == ("coarse", 1e-7, 0.0)
+    assert D.run_name("coarse", 1e-7, 0.0) == "coarse_dt1e-07_co0"
 
 
 @pytest.mark.parametrize("text, message", [
     ("medium:0", "must be > 0"), ("medium:-1e-7", "must be > 0"), ("medium:fast", "expected level:deltaT"),
-    ("medium", "expected level:deltaT"),
+    ("medium", "expected level:deltaT"), ("medium:1e-7:-1", "maxCourant = -1 must be >= 0"),
+    ("medium:1e-7:often", "expected level:deltaT"),
 ])
 def test_bad_run_is_refused_by_name(text: str, message: str) -> None:
     with pytest.raises(argparse.ArgumentTypeError, match=message):
@@ -31,10 +34,11 @@ def test_unknown_level_is_refused() -> None:
 
 
 def test_markdown_row_holds_every_measure() -> None:
-    row = {"level": "medium", "deltaT": 5e-8, "cells": 30240, **{k: (0.5, 0.01) for k in D.MEASURES}}
+    row = {"level": "medium", "deltaT": 5e-8, "maxCourant": 0.0, "cells": 30240,
+           **{k: (0.5, 0.01) for k in D.MEASURES}}
     text = D.markdown({"shape": "sphere", "seeds": 4, "parcels": 3000, "rows": [row]})
     line = text.splitlines()[-1]
-    assert line.startswith("| medium (30240) | 0.05 |") and line.count("0.5 ± 0.01") == len(D.MEASURES)
+    assert line.startswith("| medium (30240) | 0.05 | 0 |") and line.count("0.5 ± 0.01") == len(D.MEASURES)
 
 
 def test_collisional_gas_level_configurations() -> None:

@@ -361,11 +361,12 @@ def startup_cpu(b: Bench, s: str, d: float, dt: float) -> float:
 
 
 def part_a(
-    b: Bench, ladder: list[int], dts: list[float], end: float, seeds: int
+    b: Bench, ladder: list[int], dts: list[float], end: float, seeds: int,
+    sizes: tuple[float, ...] = (10e-6, 1e-6),
 ) -> dict[str, object]:
     """Each solver against its own reference (16 x max N, min dt / 4)."""
     out: dict[str, object] = {}
-    for d in (10e-6, 1e-6):
+    for d in sizes:
         for s in SOLVERS:
             print(f"(a) {s} d = {d * 1e6:g} um", flush=True)
             t0 = startup_cpu(b, s, d, max(dts))
@@ -543,7 +544,7 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
                     g = [x for x in group_rows(v["rows"]) if x["dt"] == dt]  # type: ignore[index]
                     ax.loglog([x["cpu_s"] for x in g], [max(x["l2"], 1e-4) for x in g], mk + "-",
                               label=f"{s}, dt {dt:g}")
-            ax.axhline(0.02, color="k", ls="--", lw=0.8)
+            ax.axhline(float(v.get("target", 0.02)), color="k", ls="--", lw=0.8)  # type: ignore[arg-type]
             ax.set_xlabel("CPU time of the run [s] (mean over seeds)")
             ax.set_ylabel("L2 of ΔE/E(θ) vs own reference")
             ax.set_title(f"{d} μm spheres")
@@ -626,7 +627,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeat", type=int, default=1, help="(b) runs per solver, taking turns; the least CPU counts")
     ap.add_argument("--parcels", type=int, help="(b) parcels (default 20000 --full, 2000 --quick)")
     ap.add_argument("--gas", type=Path, help="a converged gas case to use (default: ensure_gas_case('coarse'))")
+    ap.add_argument("--target", type=float, default=0.02,
+                    help="(a) the L2 error whose CPU time is compared (default 0.02)")
+    ap.add_argument("--sizes", default="10,1", help="(a) particle diameters in um, comma list (default 10,1)")
+    ap.add_argument("--ladder", help="(a) parcel numbers N, comma list (default 25,...,800 --full; 100,400 --quick)")
     args = ap.parse_args(argv)
+    if not 0 < args.target < 1:
+        ap.error(f"--target {args.target}: an L2 error in (0, 1)")
     if args.replot:
         plots(json.loads(args.replot.read_text()))
         return 0
@@ -647,12 +654,15 @@ def main(argv: list[str] | None = None) -> int:
         res["conv"] = part_conv(b, 1000 if full else 200, [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8]
                                 if full else [1e-6, 2.5e-7], end)
     if "a" in parts:
+        ladder = ([int(n) for n in args.ladder.split(",")] if args.ladder else
+                  [25, 50, 100, 200, 400, 800] if full else [100, 400])
         res["a"] = part_a(
-            b, [25, 50, 100, 200, 400, 800] if full else [100, 400],
-            [1e-6, 2.5e-7] if full else [1e-6], end, 3 if full else 1,
+            b, ladder, [1e-6, 2.5e-7] if full else [1e-6], end, 3 if full else 1,
+            tuple(float(x) * 1e-6 for x in args.sizes.split(",")),
         )
         for key, v in res["a"].items():
-            v["cpu_to_2pct"] = time_to_error(v["rows"])  # type: ignore[index]
+            v["target"] = args.target  # type: ignore[index]
+            v["cpu_to_target"] = time_to_error(v["rows"], args.target)  # type: ignore[index]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT_DIR,
                             capture_output=True, text=True).stdout.strip()
     meta = dict(date=time.strftime("%Y-%m-%d %H:%M"), commit=commit, cores=os.cpu_count(),
@@ -660,9 +670,9 @@ def main(argv: list[str] | None = None) -> int:
                 baseline=str(args.baseline) if args.baseline else None, repeat=args.repeat, gas=str(gas))
     print_tables(res)
     if "a" in res:
-        print("\nCPU to reach L2 <= 2%:")
+        print(f"\nCPU to reach L2 <= {args.target:g}:")
         for key, v in res["a"].items():
-            t = v["cpu_to_2pct"]  # type: ignore[index]
+            t = v["cpu_to_target"]  # type: ignore[index]
             print(f"  {key} um: N {t['n']}, dt {t['dt']:g}: CPU {t['cpu_s']:.2f} s, loop CPU {t['loop_cpu_s']:.2f} s")
     out = HERE / ("results.json" if full else "results-quick.json")
     # a run of some parts keeps the other parts of the file, each with its own meta

@@ -1,11 +1,14 @@
 """The claims' collisional runs against their time step and their collision cells.
 
-``python -m dustyfoam.dsmcconvergence [--runs medium:1e-7 medium:5e-8 ...]
+``python -m dustyfoam.dsmcconvergence [--runs medium:1e-7 medium:2.5e-8:0 ...]
 [--shape sphere] [--seeds K] [--parcels N] [--out DIR] [--jobs J]`` runs the
 claims' cylinder configuration with DSMC collisions at alpha_p_inf = 1e-3
 (``dustyfoam.claims.Config``, the default reading of the rebound model) on
 the converged gas of each named level (from the cache) with each named
-particle time step, K independent seeds each, and writes the claims'
+particle time step (``level:deltaT``) and, optionally, the collision steps'
+Courant bound ``dsmcCoeffs/maxCourant`` (``level:deltaT:maxCourant``; 0
+collides once per time step; without it the tutorial's 0.5), K independent
+seeds each, and writes the claims'
 measures of every run -- the wall-energy fraction over theta <= 30 deg, the
 upstream reach p95 of the rebounded particles, the rebounded layer's
 density and thickness on the stagnation line, wall impacts per injected
@@ -13,12 +16,14 @@ parcel -- as the mean over the seeds with its standard error, to
 ``dsmcConvergence.json`` and ``dsmcConvergence.md`` under ``--out`` (default
 ``tutorials/cylinderM3/studies/dsmcConvergence``).
 
-Why: the collisions are computed once per time step in the cells of the gas
-mesh (``DSMCCollision``: Bird's no-time-counter scheme). In the layer of
-rebounded particles ahead of the stagnation point the collision time is
-~0.2 us and the layer is 0.1-0.5 mm thick, so both the step (the claims
-take ``dustyfoam.studies.COLLISION_DT``) and the cells (the studies' gas
-level) must be checked, not assumed.
+Why: the collisions are computed at the parcels' positions after their
+motion, in the cells of the gas mesh (``DSMCCollision``: Bird's
+no-time-counter scheme). The layer of rebounded particles ahead of the
+stagnation point is 0.03-0.1 mm thick and densest in the wall cells (10-20
+um high), which the incoming parcels cross in less than a step of 0.1 us:
+colliding once per time step (``:0``), the shielding depends on the step;
+divided into collision steps of Courant number <= maxCourant it does not.
+The cells (the studies' gas level) must be checked too.
 """
 
 from __future__ import annotations
@@ -42,28 +47,53 @@ MEASURES = {
 }
 
 
-def parse_run(text: str) -> tuple[str, float]:
-    """``level:deltaT`` -> (level, deltaT); the level is checked against the cache's levels."""
+Run = tuple[str, float, "float | None"]
+"""(gas level, particle time step, dsmcCoeffs/maxCourant or None: the tutorial's)."""
+
+
+DEFAULT_RUNS = ("coarse:1e-7:0", "coarse:1.25e-8:0", "coarse:1e-7", "coarse:5e-8",
+                "medium:1e-7:0", "medium:6.25e-9:0", "medium:1e-7", "medium:5e-8", "fine:1e-7")
+"""Once per time step (``:0``) down to the step where the result stops changing,
+and with collision steps (the tutorial's maxCourant 0.5) at two time steps, on
+coarse and medium; fine with collision steps (the cells)."""
+
+
+def parse_run(text: str) -> Run:
+    """``level:deltaT[:maxCourant]`` -> (level, deltaT, maxCourant or None); the
+    level is checked against the cache's levels."""
     from dustyfoam.gascase import check_level
 
-    level, _, dt = text.partition(":")
+    level, _, rest = text.partition(":")
     check_level(level)
+    dt, _, co = rest.partition(":")
     try:
         step = float(dt)
+        courant = float(co) if co else None
     except ValueError:
-        raise argparse.ArgumentTypeError(f"run '{text}': expected level:deltaT, e.g. medium:1e-7") from None
+        raise argparse.ArgumentTypeError(
+            f"run '{text}': expected level:deltaT[:maxCourant], e.g. medium:1e-7 or medium:2.5e-8:0") from None
     if not step > 0:
         raise argparse.ArgumentTypeError(f"run '{text}': deltaT = {dt} must be > 0")
-    return level, step
+    if courant is not None and not courant >= 0:
+        raise argparse.ArgumentTypeError(f"run '{text}': maxCourant = {co} must be >= 0")
+    return level, step, courant
 
 
-def run_one(shape: str, level: str, dt: float, seed: int, gas: Path, parcels: int, out: Path) -> dict[str, float]:
+def run_name(level: str, dt: float, courant: float | None) -> str:
+    return f"{level}_dt{dt:g}" + ("" if courant is None else f"_co{courant:g}")
+
+
+def run_one(shape: str, run: Run, seed: int, gas: Path, parcels: int, out: Path) -> dict[str, float]:
     from dustyfoam import studies as S
     from dustyfoam.claims import READINGS, WRITE_INTERVAL, Config, cylinder_measures
 
+    level, dt, courant = run
     config = Config(shape, True)
-    s = S.Scenario(f"{level}_dt{dt:g}_{config.name}_s{seed}", config.entries(READINGS["default"]),
-                   write_interval=WRITE_INTERVAL, delta_t=dt, properties=S.seed_properties(seed),
+    properties = S.seed_properties(seed)
+    if courant is not None:
+        properties["dsmcCoeffs/maxCourant"] = f"{courant:g}"
+    s = S.Scenario(f"{run_name(level, dt, courant)}_{config.name}_s{seed}", config.entries(READINGS["default"]),
+                   write_interval=WRITE_INTERVAL, delta_t=dt, properties=properties,
                    functions_off=("phaseFields",))
     case = S.run_scenario(s, gas, out / "runs", parcels)
     m = cylinder_measures(case)
@@ -75,29 +105,33 @@ def run_one(shape: str, level: str, dt: float, seed: int, gas: Path, parcels: in
 def markdown(result: dict[str, object]) -> str:
     rows = result["rows"]
     assert isinstance(rows, list)
-    head = "| gas level (cells) | Δt [μs] | " + " | ".join(MEASURES.values()) + " |"
+    head = "| gas level (cells) | Δt [μs] | maxCourant | " + " | ".join(MEASURES.values()) + " |"
     lines = [f"DSMC at α_p∞ = 10⁻³, {result['shape']}s of 10 μm, {result['parcels']} parcels × "
              f"{result['seeds']} seeds per row (mean ± s.e. over the seeds).", "", head,
-             "|" + "---|" * (len(MEASURES) + 2)]
+             "|" + "---|" * (len(MEASURES) + 3)]
     for r in rows:
         cells = " | ".join(f"{r[k][0]:.4g} ± {r[k][1]:.2g}" for k in MEASURES)
-        lines.append(f"| {r['level']} ({r['cells']}) | {r['deltaT'] * 1e6:g} | {cells} |")
+        co = r.get("maxCourant")
+        lines.append(f"| {r['level']} ({r['cells']}) | {r['deltaT'] * 1e6:g} | "
+                     f"{'0.5 (tutorial)' if co is None else f'{co:g}'} | {cells} |")
     return "\n".join(lines) + "\n"
 
 
-def run(runs: list[tuple[str, float]], shape: str, seeds: int, parcels: int, out: Path, jobs: int) -> dict[str, object]:
+def run(runs: list[Run], shape: str, seeds: int, parcels: int, out: Path, jobs: int) -> dict[str, object]:
     from dustyfoam.claims import gas_level
     from dustyfoam.gascase import converged_case
 
     out.mkdir(parents=True, exist_ok=True)
-    gases = {level: converged_case(level) for level in {lv for lv, _ in runs}}
-    tasks = [(lv, dt, k) for lv, dt in runs for k in range(1, seeds + 1)]
+    gases = {level: converged_case(level) for level in {r[0] for r in runs}}
+    tasks = [(r, k) for r in runs for k in range(1, seeds + 1)]
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        results = list(pool.map(lambda t: run_one(shape, t[0], t[1], t[2], gases[t[0]], parcels, out), tasks))
+        results = list(pool.map(lambda t: run_one(shape, t[0], t[1], gases[t[0][0]], parcels, out), tasks))
     rows = []
-    for lv, dt in runs:
-        samples = [r for (l2, d2, _), r in zip(tasks, results) if (l2, d2) == (lv, dt)]
-        row: dict[str, object] = {"level": lv, "deltaT": dt, "cells": gas_level(gases[lv]).get("cells", "?")}
+    for r in runs:
+        samples = [res for (r2, _), res in zip(tasks, results) if r2 == r]
+        lv, dt, courant = r
+        row: dict[str, object] = {"level": lv, "deltaT": dt, "maxCourant": courant,
+                                  "cells": gas_level(gases[lv]).get("cells", "?")}
         for k in MEASURES:
             row[k] = pooled([s[k] for s in samples])
         rows.append(row)
@@ -111,9 +145,8 @@ def run(runs: list[tuple[str, float]], shape: str, seeds: int, parcels: int, out
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m dustyfoam.dsmcconvergence", description=__doc__.splitlines()[0])
     parser.add_argument("--runs", nargs="+", type=parse_run,
-                        default=[parse_run(r) for r in ("medium:1e-7", "medium:5e-8", "medium:2.5e-8", "coarse:1e-7",
-                                                        "coarse:5e-8")],
-                        help="level:deltaT pairs (default: medium at 0.1, 0.05, 0.025 us; coarse at 0.1, 0.05 us)")
+                        default=[parse_run(r) for r in DEFAULT_RUNS],
+                        help="level:deltaT[:maxCourant] (default: " + " ".join(DEFAULT_RUNS) + ")")
     parser.add_argument("--shape", default="sphere", choices=("sphere", "ellipsoid", "cutPrism", "prism"))
     parser.add_argument("--seeds", type=int, default=4)
     parser.add_argument("--parcels", type=int, default=3000, help="default: the claims' collisional runs' 3000")

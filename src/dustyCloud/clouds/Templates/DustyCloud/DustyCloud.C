@@ -518,9 +518,16 @@ void Foam::DustyCloud<ParcelType>::evolve()
 
     injection_->inject();
 
-    Cloud<ParcelType>::move(*this, td, mesh_.time().deltaTValue());
-
-    collision_->collide();
+    // The collision model may divide the step (DSMCCollision's maxCourant):
+    // the parcels move over dt/n and collide n times
+    const scalar dt = mesh_.time().deltaTValue();
+    const label nSteps = collision_->nCollisionSteps(dt);
+    for (label s = 0; s < nSteps; ++s)
+    {
+        const scalar h = (nSteps == 1) ? dt : dt/nSteps;
+        Cloud<ParcelType>::move(*this, td, h);
+        collision_->collide(h, s, nSteps);
+    }
 
     functions_.postEvolve();
 }

@@ -268,9 +268,19 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     parcelSteps_(0),
     nCollisionsTotal_(0),
     nSteps_(0),
+    nCollisionStepsTotal_(0),
+    stepsMax_(0),
+    courantMax_(0),
     warnedDt_(false)
 {
     const dictionary& coeffs = this->coeffDict();
+
+    // 0: one collision step per time step
+    maxCourant_ =
+        readCheckedOrDefault
+        (
+            coeffs, "maxCourant", 0.25, allowedScalars::nonNegative()
+        );
 
     // 0: no subcells
     subcellParcels_ =
@@ -338,6 +348,7 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     Info<< "dsmc: a_pn " << kernel_.apn() << ", a_pt " << kernel_.apt()
         << " (beta = " << kernel_.beta() << "), seed " << seed_
         << ", resetInterval " << resetInterval_
+        << ", maxCourant " << maxCourant_
         << ", subcells "
         << (subcellParcels_ > 0 ? word("adaptive") : word("none")) << endl;
 }
@@ -358,6 +369,14 @@ Foam::DSMCCollision<CloudType>::~DSMCCollision()
             << " per parcel-step), collide CPU time " << t << " s, "
             << 1e9*t*Pstream::nProcs()/ps << " ns per parcel-step"
             << " (core time)" << endl;
+        if (maxCourant_ > 0)
+        {
+            Info<< "dsmc: " << nCollisionStepsTotal_ << " collision steps in "
+                << nSteps_ << " time steps (at most " << stepsMax_
+                << " in one) for maxCourant " << maxCourant_
+                << "; largest Courant number of a parcel in a"
+                << " time step " << courantMax_ << endl;
+        }
     }
 }
 
@@ -648,17 +667,79 @@ Foam::label Foam::DSMCCollision<CloudType>::collideInCell
 
 
 template<class CloudType>
-void Foam::DSMCCollision<CloudType>::collide()
+Foam::label Foam::DSMCCollision<CloudType>::nCollisionSteps(const scalar dt)
+{
+    if (maxCourant_ <= 0)
+    {
+        return 1;
+    }
+
+    CloudType& cloud = this->owner();
+    const fvMesh& mesh = cloud.mesh();
+    const cellList& cells = mesh.cells();
+    const vectorField& Sf = mesh.faceAreas();
+    const scalarField& V = mesh.V();
+    const Vector<label>& solutionD = mesh.solutionD();
+
+    // The largest Courant number dt (1/2) sum_f |S_f . U|/V of a parcel
+    // (the fraction of its cell it crosses in dt along its velocity: V over
+    // the cell's projected area).  Every parcel, not only those sharing a
+    // cell now: a fast parcel alone in its cell may cross a crowded one
+    // within the step
+    scalar coMax = 0;
+    for (const parcelType& p : cloud)
+    {
+        const label celli = p.cell();
+        // (the velocity in the solved directions: a 2D mesh's empty faces
+        // are not crossed)
+        vector U(p.U());
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solutionD[d] == -1)
+            {
+                U[d] = 0;
+            }
+        }
+        scalar flux = 0;
+        for (const label facei : cells[celli])
+        {
+            flux += mag(Sf[facei] & U);
+        }
+        coMax = max(coMax, 0.5*flux*dt/V[celli]);
+    }
+    reduce(coMax, maxOp<scalar>());
+    courantMax_ = max(courantMax_, coMax);
+
+    const scalar n = ceil(coMax/maxCourant_);
+    const label nSteps =
+        n < 1 ? 1 : (n > scalar(labelMax/2) ? labelMax/2 : label(n));
+    stepsMax_ = max(stepsMax_, nSteps);
+    return nSteps;
+}
+
+
+template<class CloudType>
+void Foam::DSMCCollision<CloudType>::collide
+(
+    const scalar dt,
+    const label subStep,
+    const label nSteps
+)
 {
     CloudType& cloud = this->owner();
     const fvMesh& mesh = cloud.mesh();
     const Time& runTime = mesh.time();
-    const scalar dt = runTime.deltaTValue();
-    const uint64_t timeIndex = uint64_t(runTime.timeIndex());
+    const bool lastSubStep = (subStep == nSteps - 1);
 
-    if (writeTemperature_ && runTime.timeIndex() == 1)
+    // The random streams of (seed, time index, cell); a time step's
+    // further collision steps mix their index in (the first one's stream
+    // is that of an undivided step)
+    const uint64_t timeIndex =
+        uint64_t(runTime.timeIndex()) ^ (uint64_t(subStep) << 40);
+
+    if (writeTemperature_ && runTime.timeIndex() == 1 && subStep == 0)
     {
-        writeTemperatures(runTime.value() - dt, true);
+        writeTemperatures(runTime.value() - runTime.deltaTValue(), true);
     }
 
     const double start = threadCpuTime();
@@ -669,7 +750,8 @@ void Foam::DSMCCollision<CloudType>::collide()
 
     // 2. NTC in every cell
     const bool reset =
-        resetInterval_ > 0 && (timeIndex % uint64_t(resetInterval_)) == 0;
+        resetInterval_ > 0
+     && (uint64_t(runTime.timeIndex()) % uint64_t(resetInterval_)) == 0;
     scalar nCollStep = 0;
     for (label celli = 0; celli < mesh.nCells(); ++celli)
     {
@@ -690,6 +772,11 @@ void Foam::DSMCCollision<CloudType>::collide()
     collideTime_ += threadCpuTime() - start;
     parcelSteps_ += nP;
     nCollisionsTotal_ += nCollStep;
+    ++nCollisionStepsTotal_;
+    if (!lastSubStep)
+    {
+        return;
+    }
     ++nSteps_;
     ++nStepsAccum_;
 

@@ -91,6 +91,43 @@ Description
     Cartesian) and one more sort: about 50 ns per parcel-step more
     (benchmarks/collisions).
 
+    Collision steps (maxCourant > 0, the default 0.25).  Collisions are
+    computed at the parcels' positions after their motion, so a parcel
+    that crosses a cell in less than a step is never a partner there: in
+    the thin dense layer of slowly rebounded particles ahead of a wall
+    (wall cells a few um high, incoming parcels at ~600 m/s) the
+    incoming parcels then skip most of the layer before hitting the wall,
+    and the shielding depends on the step and the cells (measured on the
+    cylinder case: the wall-energy fraction of 10 um spheres at
+    alpha 1e-3 fell from 0.51 to 0.32 as dt went from 0.1 to 0.025 us on
+    the medium gas).  The DSMC requirement that a particle move a
+    fraction of a cell per step (Bird 1994, sect. 11.1) is therefore
+    enforced: every time step dt is divided into n collision steps of
+    dt/n, each a motion of the whole cloud followed by the collisions,
+    with
+
+    \f[
+        n = \lceil \max_p Co_p / Co_{max} \rceil, \qquad
+        Co_p = \frac{\Delta t}{2 V_c} \sum_{f \in c} |S_f \cdot v_p|
+    \f]
+
+    over all parcels p, c the cell of p (V_c over the cell's area
+    projected along v_p is the mean chord of the cell along v_p, so Co_p
+    is the fraction of the cell p crosses in dt; all parcels, not only
+    those sharing a cell: a fast parcel alone in its cell may cross a
+    crowded one within the step, and bounding only the parcels in
+    crowded cells left the sphereRebound case 20 % high at maxCourant
+    0.5).  n
+    is evaluated from the state at the start of the step (reduced over
+    the ranks), so a restart continues exactly.  The cost of a collision
+    step is that of a time step (motion and collisions of all parcels).
+    maxCourant 0 restores one collision per time step.  On the cylinder
+    case (coarse gas, 10 um spheres at alpha 1e-3, sphereRebound, 0.1 us
+    steps) the wall-energy fraction is 0.41 colliding once per step, 0.266
+    with maxCourant 0.5, 0.280 with 0.25, against 0.284 of undivided steps
+    of 0.0125 us (tests/test_shielding.py); maxCourant 0.25 cost 2.4 times
+    the undivided 0.1 us step there, the undivided 0.0125 us step 6 times.
+
     Random numbers: a counter-based hash (splitmix64) of (seed, time index,
     cell, draw number), no generator state: a run is reproducible, and a
     restart continues the uninterrupted run's random sequence exactly (the
@@ -139,6 +176,9 @@ Usage
         resetInterval   1;      // steps between strict (sigma g)_max
                                 // bounds (adaptive between); 0: only
                                 // when unset
+        maxCourant      0.25;   // colliding parcels cross at most this
+                                // fraction of their cell per collision
+                                // step; 0: one per time step
         subcellParcels  0;      // target parcels per subcell; 0: none
         writeGranularTemperature false;
         temperatureInterval 1;  // steps between csv rows
@@ -151,6 +191,7 @@ Usage
         apt             | tangential restitution, [-1, 1]    | no  | 0.9
         seed            | random stream, >= 0                | no  | 1
         resetInterval   | steps between strict bounds, >= 0  | no  | 1
+        maxCourant      | Courant bound of collision steps, >= 0 | no | 0.25
         subcellParcels  | parcels per subcell, 0 or >= 1     | no  | 0
         writeGranularTemperature | csv of T_tr, T_rot        | no  | false
         temperatureInterval | steps between rows, >= 1       | no  | 1
@@ -241,6 +282,10 @@ private:
 
         label resetInterval_;
 
+        //- Bound on the Courant number of a colliding parcel per
+        //  collision step; 0: one collision step per time step
+        scalar maxCourant_;
+
         //- Target parcels per subcell; 0: no subcells
         scalar subcellParcels_;
 
@@ -300,6 +345,9 @@ private:
         scalar parcelSteps_;
         scalar nCollisionsTotal_;
         label nSteps_;
+        label nCollisionStepsTotal_;
+        label stepsMax_;
+        scalar courantMax_;
 
         //- A cell had more than one collision per particle in a step
         bool warnedDt_;
@@ -388,8 +436,17 @@ public:
         //- The binary collision kernel
         const roughSphereCollision& kernel() const { return kernel_; }
 
-        //- Collide the parcels of the current time step
-        virtual void collide();
+        //- The collision steps of a time step dt: the largest Courant
+        //  number of a parcel sharing its cell over maxCourant, rounded up
+        virtual label nCollisionSteps(const scalar dt);
+
+        //- Collide the parcels after the motion of a collision step
+        virtual void collide
+        (
+            const scalar dt,
+            const label subStep,
+            const label nSteps
+        );
 
         //- Write the fields and put the state in the cloud's state
         virtual void write() const;

@@ -92,8 +92,22 @@ public:
 
     // Member Functions
 
-        //- Collide the parcels of the current time step
-        virtual void collide() = 0;
+        //- The number of collision steps the time step dt is divided
+        //  into (the cloud moves and collides the parcels once per
+        //  collision step, each of dt/n); 1 unless the model bounds it
+        virtual label nCollisionSteps(const scalar dt)
+        {
+            return 1;
+        }
+
+        //- Collide the parcels after the motion of the collision step
+        //  subStep (0 ... nSteps - 1) of length dt
+        virtual void collide
+        (
+            const scalar dt,
+            const label subStep,
+            const label nSteps
+        ) = 0;
 
         //- Write the model's fields and state at a write time (the state
         //  for a restart goes into the cloud's state dictionary)

@@ -48,7 +48,8 @@ public:
 
     virtual ~NoDustyCollision() = default;
 
-    virtual void collide() {}
+    virtual void collide(const scalar, const label, const label)
+    {}
 };
 
 } // End namespace Foam
