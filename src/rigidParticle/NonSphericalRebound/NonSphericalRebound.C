@@ -1018,7 +1018,7 @@ bool Foam::NonSphericalRebound::contact
 }
 
 
-Foam::scalar Foam::NonSphericalRebound::flightStep
+inline Foam::scalar Foam::NonSphericalRebound::flightStep
 (
     const vector& Lb,
     const scalar gap,
@@ -1108,9 +1108,12 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     // wall (no new contact there: the test contact() would make first)
     bool leaving = false;
 
+    // The height of the lowest point over the wall, kept with the state
+    // (unchanged by a contact; that of a step's end unless a touch moved it)
+    scalar gap = s.z - shape.supportDistance(-s.nb);
+
     for (;;)
     {
-        const scalar gap = s.z - shape.supportDistance(-s.nb);
 
         // Touching: a contact if the lowest point approaches the wall
         if (gap <= eps && !leaving)
@@ -1211,15 +1214,16 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         const flightState s0(s);
         advance(s, dt, invJm, n, V);
 
-        const scalar gapNew = s.z - shape.supportDistance(-s.nb);
-        if (gapNew < floor - eps)
+        gap = s.z - shape.supportDistance(-s.nb);
+        if (gap < floor - eps)
         {
             const scalar target = floor - 0.75*eps;
             result.nRootSteps += locateTouch
             (
-                shape, s0, dt, gapNew - target, target, eps, Vn, invJm, n,
+                shape, s0, dt, gap - target, target, eps, Vn, invJm, n,
                 V, s
             );
+            gap = s.z - shape.supportDistance(-s.nb);
         }
     }
 

@@ -195,54 +195,42 @@ void Foam::reboundSampler::sampleBlock
     bool sphereClosed = false;
     vector sphereU(U0), sphereOmega(omega_);
     reboundResult sphereResult;
+    scalar sphereA = 0;
     if (sphere)
     {
-        sphereClosed = sphereRebound
-        (
-            population_.sample(type, rnd), sphereU, sphereOmega, sphereResult
-        );
+        const particleShape shape(population_.sample(type, rnd));
+        sphereA = shape.a();
+        sphereClosed = sphereRebound(shape, sphereU, sphereOmega, sphereResult);
     }
 
-    for (label trial = 0; trial < nHere; ++trial)
+    // What one trial adds to the sums and histograms (a sphere's, the same
+    // in every trial, computed once per block)
+    struct tally
     {
-        const particleShape shape(population_.sample(type, rnd));
-        vector U(U0);
-        vector omega(omega_);
-        reboundResult r;
-        if (sphereClosed)
-        {
-            U = sphereU;
-            omega = sphereOmega;
-            r = sphereResult;
-        }
-        else
-        {
-            quaternion q(uniformRandomOrientationMarsaglia(rnd));
-            U = U0;
-            omega = omega_;
-            r = model_.rebound(shape, rho_, U, omega, q, n);
-        }
-
+        scalar Vr, vr, ur, wr, energyRatio, spin;
+        label nContacts;
+        bool separated, converged;
+        label binV, binv, binu, binAngles;
+    };
+    auto makeTally =
+        [&](const vector& U, const vector& omega, const reboundResult& r,
+            const scalar a)
+    {
+        tally t;
         const scalar magU = mag(U);
-        const scalar Vr = magU/speed_;
-        const scalar ur = U.x()/speed_;
-        const scalar vr = U.y()/speed_;
-        const scalar wr = U.z()/speed_;
-
-        ++b.n;
-        b.V += Vr; b.v += vr; b.u += ur; b.w += wr;
-        b.V2 += Vr*Vr; b.v2 += vr*vr; b.u2 += ur*ur;
-        b.energyRatio += r.kineticEnergyAfter/r.kineticEnergyBefore;
-        b.spin += mag(omega)*shape.a()/speed_;
-        b.contacts += r.nContacts;
-        if (!r.separated) ++b.nUnseparated;
-        if (!r.converged) ++b.nUnconverged;
-
-        ++h.contacts[min(r.nContacts, nContactBins_ - 1)];
-        ++h.V[velocityBin(Vr)];
-        ++h.v[velocityBin(vr)];
-        ++h.u[velocityBin(ur)];
-
+        t.Vr = magU/speed_;
+        t.ur = U.x()/speed_;
+        t.vr = U.y()/speed_;
+        t.wr = U.z()/speed_;
+        t.energyRatio = r.kineticEnergyAfter/r.kineticEnergyBefore;
+        t.spin = mag(omega)*a/speed_;
+        t.nContacts = r.nContacts;
+        t.separated = r.separated;
+        t.converged = r.converged;
+        t.binV = velocityBin(t.Vr);
+        t.binv = velocityBin(t.vr);
+        t.binu = velocityBin(t.ur);
+        t.binAngles = -1;
         if (magU > 0)
         {
             const scalar alpha2 = std::atan2(max(U.y(), 0), U.x());
@@ -253,8 +241,52 @@ void Foam::reboundSampler::sampleBlock
                 max(label((beta2 + 0.5*pi)/dAngle), label(0)),
                 nAngleBins - 1
             );
-            ++h.angles[i*nAngleBins + j];
+            t.binAngles = i*nAngleBins + j;
         }
+        return t;
+    };
+    auto add = [&](const tally& t)
+    {
+        ++b.n;
+        b.V += t.Vr; b.v += t.vr; b.u += t.ur; b.w += t.wr;
+        b.V2 += t.Vr*t.Vr; b.v2 += t.vr*t.vr; b.u2 += t.ur*t.ur;
+        b.energyRatio += t.energyRatio;
+        b.spin += t.spin;
+        b.contacts += t.nContacts;
+        if (!t.separated) ++b.nUnseparated;
+        if (!t.converged) ++b.nUnconverged;
+
+        ++h.contacts[min(t.nContacts, nContactBins_ - 1)];
+        ++h.V[t.binV];
+        ++h.v[t.binv];
+        ++h.u[t.binu];
+        if (t.binAngles >= 0)
+        {
+            ++h.angles[t.binAngles];
+        }
+    };
+
+    if (sphereClosed)
+    {
+        // The same sums, added trial by trial in the same order, as the
+        // loop below gives (to the bit); the population draws nothing for
+        // a sphere, so no trial needs its own shape
+        const tally t(makeTally(sphereU, sphereOmega, sphereResult, sphereA));
+        for (label trial = 0; trial < nHere; ++trial)
+        {
+            add(t);
+        }
+        return;
+    }
+
+    for (label trial = 0; trial < nHere; ++trial)
+    {
+        const particleShape shape(population_.sample(type, rnd));
+        quaternion q(uniformRandomOrientationMarsaglia(rnd));
+        vector U(U0);
+        vector omega(omega_);
+        const reboundResult r(model_.rebound(shape, rho_, U, omega, q, n));
+        add(makeTally(U, omega, r, shape.a()));
     }
 }
 
