@@ -32,6 +32,25 @@ Foam::NonSphericalRebound::frictionNames
 });
 
 
+// * * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
+
+// The kernel (rebound, contact, locateTouch and what they inline) is
+// compiled twice by GCC's function multi-versioning on x86-64: for
+// x86-64-v3 (AVX2, FMA: three-operand VEX forms and fused multiply-adds)
+// and for the baseline, the loader choosing the one the processor runs.
+// The fused multiply-adds round once where the baseline rounds twice, so
+// the two differ by round-off (the statistics do not: benchmarks/README.md,
+// section Rebound); on one machine the results stay the same for any
+// number of threads.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
+ && (__GNUC__ >= 11)
+    #define reboundKernelClones \
+        __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+    #define reboundKernelClones
+#endif
+
+
 // * * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * //
 
 namespace
@@ -497,6 +516,7 @@ struct stepInterpolant
 //  velocity), safeguarded by the bracket [lo, hi] with a bisection where
 //  Newton leaves it.  Leaves s at the touch (the interpolant's orientation
 //  set by setOrientation); returns the number of iterations
+reboundKernelClones
 label locateTouch
 (
     const particleShape& shape,
@@ -935,6 +955,7 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+reboundKernelClones
 bool Foam::NonSphericalRebound::contact
 (
     const vector& r,
@@ -1049,6 +1070,7 @@ inline Foam::scalar Foam::NonSphericalRebound::flightStep
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+reboundKernelClones
 Foam::reboundResult Foam::NonSphericalRebound::rebound
 (
     const particleShape& shape,

@@ -230,7 +230,7 @@ public:
 
             //- Support point: the body's farthest point in the unit
             //  direction d (centre of the edge/face where not unique)
-            vector supportPoint(const vector& d) const;
+            inline vector supportPoint(const vector& d) const;
 
             //- Contact point with a flat wall of unit normal n (from the
             //  wall into the gas): the lowest point, supportPoint(-n)

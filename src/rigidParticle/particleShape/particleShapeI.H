@@ -51,4 +51,76 @@ inline Foam::scalar Foam::particleShape::supportDistance(const vector& d) const
 }
 
 
+inline Foam::vector Foam::particleShape::supportPoint(const vector& d) const
+{
+    const scalar a = halfAxes_.x();
+
+    switch (type_)
+    {
+        case shapeType::sphere:
+        {
+            return a*d/mag(d);
+        }
+        case shapeType::ellipsoid:
+        {
+            const vector D2d(cmptMultiply(cmptMultiply(halfAxes_, halfAxes_), d));
+            const vector Dd(cmptMultiply(halfAxes_, d));
+            return D2d/mag(Dd);
+        }
+        case shapeType::prism:
+        case shapeType::cutPrism:
+        {
+            const scalar tol = featureTolerance*mag(d);
+
+            // Corner facing d; components along which d vanishes are free
+            // (edge or face touching): their centre is at 0
+            vector p(Zero);
+            bool anyFree = false;
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                if (mag(d[i]) > tol)
+                {
+                    p[i] = sign(d[i])*halfAxes_[i];
+                }
+                else
+                {
+                    anyFree = true;
+                }
+            }
+
+            if (type_ == shapeType::prism || anyFree)
+            {
+                // A free component of a cutPrism means the lowest feature
+                // runs between two cuts: the full corner components stay
+                return p;
+            }
+
+            // cutPrism corner: the three vertices of the cut triangle are
+            // the corner with one component reduced by (1 - cut); the best
+            // reduces the smallest |d_i| h_i.  Ties (an edge or the whole
+            // cut face touching) average the tied vertices.
+            const vector e(cmptMultiply(cmptMag(d), halfAxes_));
+            const scalar eMin = cmptMin(e);
+            const scalar tolE = featureTolerance*cmptSum(e);
+
+            label nTied = 0;
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                if (e[i] - eMin <= tolE) ++nTied;
+            }
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                if (e[i] - eMin <= tolE)
+                {
+                    p[i] *= (1 - cut_/nTied);
+                }
+            }
+            return p;
+        }
+    }
+
+    return Zero;
+}
+
+
 // ************************************************************************* //
