@@ -45,7 +45,7 @@ Foam::NonSphericalRebound::frictionNames
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
  && (__GNUC__ >= 11)
     #define reboundKernelClones \
-        __attribute__((target_clones("arch=x86-64-v3", "default")))
+        __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
 #else
     #define reboundKernelClones
 #endif
