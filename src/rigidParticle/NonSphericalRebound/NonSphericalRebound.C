@@ -269,6 +269,40 @@ inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
 }
 
 
+//- The bounds of the torque-free flight between two contacts, which
+//  depend on its conserved |L| and rotational energy only: computed once
+//  per contact instead of once per step
+struct flightBounds
+{
+    //- The largest |Omega| (maxAngularSpeed)
+    scalar omegaMax;
+    //- The largest sink rate of the lowest point, omegaMax Rb, and its
+    //  reciprocal (0 where it vanishes)
+    scalar sinkRate, invSinkRate;
+    //- The longest step, maxStepAngle/omegaMax
+    scalar dtMax;
+    //- The third-order coefficient E of the gap's lower bound
+    //  (taylorGapBound)
+    scalar E;
+
+    flightBounds
+    (
+        const vector& Lb,
+        const vector& invJm,
+        const scalar Rb,
+        const scalar maxStepAngle,
+        const scalar sinkJerk
+    )
+    :
+        omegaMax(maxAngularSpeed(Lb, invJm)),
+        sinkRate(omegaMax*Rb),
+        invSinkRate(sinkRate > 0 ? 1/sinkRate : 0),
+        dtMax(maxStepAngle/max(omegaMax, VSMALL)),
+        E(sinkJerk*pow3(omegaMax)*Rb/6)
+    {}
+};
+
+
 //- Separated for good: moving away (Vn > 0) with the lowest point above
 //  the wall, and it can never reach the wall again.  The support distance
 //  sigma (the centre's height over the lowest point) changes at
@@ -284,11 +318,12 @@ inline bool leftForGood
     const scalar gap,
     const scalar Vn,
     const vector& V,
-    const scalar omegaMax,
-    const scalar Rb
+    const flightBounds& fb,
+    const scalar Rb,
+    const scalar invRb
 )
 {
-    const scalar sinkRate = omegaMax*Rb;
+    const scalar sinkRate = fb.sinkRate;
     if (sinkRate <= SMALL*mag(V) || s.z >= Rb)
     {
         return true;
@@ -297,27 +332,30 @@ inline bool leftForGood
     {
         return false;
     }
+    // The tests below multiplied out by the positive sinkRate and
+    // omegaMax (no divisions but by the constants' reciprocals)
     const scalar sigma = s.z - gap;
-    if (s.z + Vn*(Rb - sigma)/sinkRate >= Rb)
+    if (Vn*(Rb - sigma) >= (Rb - s.z)*sinkRate)
     {
         // Enough with the looser linear bound sigma0 + omegaMax Rb tau
         return true;
     }
-    const scalar sinPhi0 = min(sigma/Rb, 1);
+    const scalar sinPhi0 = min(sigma*invRb, 1);
     const scalar cosPhi0 = Foam::sqrt(1 - sqr(sinPhi0));
-    const scalar c = Vn/sinkRate;
-    if (c >= cosPhi0)
+    if (Vn >= cosPhi0*sinkRate)
     {
         return true;
     }
-    // The minimum at phiMin = acos(c) after phiMin - phi0 = asin(y),
-    // y = sin(phiMin - phi0); asin(y) >= y + y^3/6 for y in [0, 1] gives a
-    // lower bound of the centre's rise there without inverse functions
-    // (short of it by about 3/40 y^5: slightly conservative)
+    // The minimum at phiMin = acos(c), c = Vn/sinkRate, after phiMin - phi0
+    // = asin(y), y = sin(phiMin - phi0); asin(y) >= y + y^3/6 for y in
+    // [0, 1] gives a lower bound of the centre's rise there without
+    // inverse functions (short of it by about 3/40 y^5: slightly
+    // conservative)
+    const scalar c = Vn*fb.invSinkRate;
     const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
     const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        s.z + Vn*(y*(1 + y*y/6))/omegaMax - Rb*sinPhiMin >= 0;
+        (s.z - Rb*sinPhiMin)*fb.omegaMax + Vn*(y*(1 + y*y/6)) >= 0;
 }
 
 
@@ -567,11 +605,12 @@ label locateTouch
     }
 
     const stepInterpolant qi(s0, s, invJm, dt);
+    const scalar invDt = 1/dt;
     scalar q[4];
     for (label iter = 0; iter < 100; ++iter)
     {
         ++nSteps;
-        qi(tau/dt, q);
+        qi(tau*invDt, q);
         const scalar norm =
             1/Foam::sqrt(q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3]);
         const quaternion qn
@@ -700,8 +739,9 @@ struct contactEquations
         {
             return false;
         }
-        T1 = (M22*r1 - M12*r2)/det;
-        T2 = (M11*r2 - M12*r1)/det;
+        const scalar invDet = 1/det;
+        T1 = (M22*r1 - M12*r2)*invDet;
+        T2 = (M11*r2 - M12*r1)*invDet;
         return true;
     }
 
@@ -1054,9 +1094,9 @@ inline Foam::scalar Foam::NonSphericalRebound::flightStep
     // The rate bound: |Omega| now with a 20% margin for its change over
     // the step, at most omegaMax, times the bounding radius
     const scalar omegaBound = min(omegaMax, 1.2*mag(cmul(invJm, Lb)));
-    const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
-    dtMin = minStepFraction_*Rb/approachBound;
-    scalar dt = max(max(gap, 0)/approachBound, dtMin);
+    const scalar invApproachBound = 1/(max(-Vn, 0) + omegaBound*Rb);
+    dtMin = minStepFraction_*Rb*invApproachBound;
+    scalar dt = max(max(gap, 0)*invApproachBound, dtMin);
     dtCap = GREAT;
     if (omegaBound > 0)
     {
@@ -1105,7 +1145,6 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     result.kineticEnergyBefore =
         mass*specificKineticEnergy(V, s.Lb, invJm);
 
-    scalar omegaMax = maxAngularSpeed(s.Lb, invJm);
 
     // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
     // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
@@ -1125,6 +1164,9 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     // discrete rotation of a step
     const scalar sinkJerk =
         1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
+
+    const scalar invRb = 1/Rb;
+    flightBounds fb(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
 
     // The lowest point after a contact, if it no longer approaches the
     // wall (no new contact there: the test contact() would make first)
@@ -1159,7 +1201,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 ++result.nContacts;
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
-                omegaMax = maxAngularSpeed(s.Lb, invJm);
+                fb = flightBounds(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
                 s.Lw = rotate(s.q, s.Lb);
                 s.twoE = s.Lb & cmul(invJm, s.Lb);
 
@@ -1175,19 +1217,15 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         leaving = false;
         const scalar Vn = n & V;
 
-        if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
+        if (Vn > 0 && leftForGood(s, gap, Vn, V, fb, Rb, invRb))
         {
             result.separated = true;
             break;
         }
 
         // The lower bound of the gap over the longest step
-        const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
-        const taylorGapBound g
-        (
-            shape, s, gap, Vn, invJm,
-            sinkJerk*pow3(omegaMax)*Rb/6
-        );
+        const scalar dtMax = fb.dtMax;
+        const taylorGapBound g(shape, s, gap, Vn, invJm, fb.E);
         scalar gMax = 0;
         const scalar mMax = g.margin(dtMax, gMax);
         if (Vn > 0 && gap >= 0 && mMax > 0)
@@ -1198,13 +1236,13 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             // dtMax: separated for good now
             flightState sMax(s);
             sMax.z += Vn*dtMax;
-            if (leftForGood(sMax, gMax, Vn, V, omegaMax, Rb))
+            if (leftForGood(sMax, gMax, Vn, V, fb, Rb, invRb))
             {
                 result.separated = true;
                 break;
             }
         }
-        if (Vn <= 0 && omegaMax*Rb <= VSMALL)
+        if (Vn <= 0 && fb.sinkRate <= VSMALL)
         {
             // Sliding along the wall without rotating: never separates
             result.separated = false;
@@ -1224,8 +1262,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         scalar dtMin = 0, dtCap = 0;
         scalar dt =
-            flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb, dtMin, dtCap);
-        if (omegaMax > 0)
+            flightStep(s.Lb, gap, Vn, invJm, fb.omegaMax, Rb, dtMin, dtCap);
+        if (fb.omegaMax > 0)
         {
             const scalar safe =
                 taylorSafeStep(g, gap, floor - eps, dtMax, mMax);
