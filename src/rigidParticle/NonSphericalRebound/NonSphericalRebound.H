@@ -108,7 +108,20 @@ Description
     contactTolerance 1e-9: benchmarks/README.md, section Rebound) the
     defaults of the kernel before the third-order bound shifted the mean v
     of the ellipsoid at 30 deg by -1.2e-6 (the mid-point rule before:
-    -2.8e-5).  The number of contacts is reported.
+    -2.8e-5).  The number of contacts is reported.  The bounds that
+    depend only on the conserved |L| and rotational energy (omega_max, the
+    longest step, E, the sink rate) are computed once per contact, not per
+    step.
+
+    Compilation: with GCC >= 11 on x86-64 the kernel (rebound, contact and
+    the touch location, with everything they call from this file and from
+    Foam::particleShape flattened into them) is compiled twice by function
+    multi-versioning, for x86-64-v3 (AVX2, FMA) and for the baseline, the
+    dynamic loader choosing the clone the processor can run.  The fused
+    multiply-adds of the x86-64-v3 clone round once where the baseline
+    rounds twice: the two clones' results differ by round-off (the same
+    statistics: benchmarks/README.md, section Rebound), and on one machine
+    they are the same for any number of threads.
 
     Frames and orientation: U, omega and wallNormal are in the world
     frame; the quaternion q maps body to world coordinates

@@ -24,7 +24,10 @@ Description
     orientation, rebounds by the closed form
     NonSphericalRebound::reboundSphere (one contact; the general code's
     result to ~1e-15, tests/unit/Test-rigidParticle) and draws no
-    orientation.
+    orientation; its size and impact are the same in every trial (the
+    population draws nothing for it), so the closed form and what a trial
+    adds to the tallies are computed once per block and added trial by
+    trial (the same sums to the bit).
 
     Impact frame (doc/model-readings.md sect. 6, Fig. 6): Y the wall normal
     (into the gas), X the incident velocity's forward tangential direction
