@@ -312,9 +312,10 @@ struct flightBounds
 //    gap(tau) >= z + Vn tau - Rb sin(min(phi0 + omegaMax tau, pi/2)).
 //  Its minimum over tau >= 0 is at tau = 0 when Vn >= omegaMax Rb
 //  cos(phi0), otherwise where cos(phi0 + omegaMax tau) = Vn/(omegaMax Rb)
+//  (z the height of the centre, gap that of the lowest point)
 inline bool leftForGood
 (
-    const flightState& s,
+    const scalar z,
     const scalar gap,
     const scalar Vn,
     const vector& V,
@@ -324,7 +325,7 @@ inline bool leftForGood
 )
 {
     const scalar sinkRate = fb.sinkRate;
-    if (sinkRate <= SMALL*mag(V) || s.z >= Rb)
+    if (sinkRate <= SMALL*mag(V) || z >= Rb)
     {
         return true;
     }
@@ -334,8 +335,8 @@ inline bool leftForGood
     }
     // The tests below multiplied out by the positive sinkRate and
     // omegaMax (no divisions but by the constants' reciprocals)
-    const scalar sigma = s.z - gap;
-    if (Vn*(Rb - sigma) >= (Rb - s.z)*sinkRate)
+    const scalar sigma = z - gap;
+    if (Vn*(Rb - sigma) >= (Rb - z)*sinkRate)
     {
         // Enough with the looser linear bound sigma0 + omegaMax Rb tau
         return true;
@@ -355,7 +356,7 @@ inline bool leftForGood
     const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
     const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        (s.z - Rb*sinPhiMin)*fb.omegaMax + Vn*(y*(1 + y*y/6)) >= 0;
+        (z - Rb*sinPhiMin)*fb.omegaMax + Vn*(y*(1 + y*y/6)) >= 0;
 }
 
 
@@ -1217,7 +1218,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         leaving = false;
         const scalar Vn = n & V;
 
-        if (Vn > 0 && leftForGood(s, gap, Vn, V, fb, Rb, invRb))
+        if (Vn > 0 && leftForGood(s.z, gap, Vn, V, fb, Rb, invRb))
         {
             result.separated = true;
             break;
@@ -1234,9 +1235,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             // positive at both ends), and none after it by the bound of
             // leftForGood from the lowest point's largest possible sink at
             // dtMax: separated for good now
-            flightState sMax(s);
-            sMax.z += Vn*dtMax;
-            if (leftForGood(sMax, gMax, Vn, V, fb, Rb, invRb))
+            if (leftForGood(s.z + Vn*dtMax, gMax, Vn, V, fb, Rb, invRb))
             {
                 result.separated = true;
                 break;
