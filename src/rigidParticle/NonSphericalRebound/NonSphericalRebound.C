@@ -135,6 +135,21 @@ inline void freeRate
     dq[3] = 0.5*(q[0]*oz + q[1]*oy - q[2]*ox);
 }
 
+//- 1/|q| of a nearly unit quaternion q (w, x, y, z): |q|^2 = 1 + eps,
+//  eps ~ (|Omega| dt)^6/1000 after a step (and the interpolation error
+//  inside one): 1/sqrt(1 + eps) by its series to round-off for |eps| <=
+//  1e-4 (error 35/128 eps^4), without a square root and a division
+inline scalar inverseNorm(const scalar q[4])
+{
+    const scalar eps =
+        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
+    return
+        mag(eps) <= 1e-4
+      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
+      : 1/Foam::sqrt(1 + eps);
+}
+
+
 //- Set the orientation of s from the nearly unit quaternion q (w, x, y,
 //  z): q normalised, the body-frame angular momentum taken as R^T Lw from
 //  the constant world one Lw (conserved exactly), and q turned in the body
@@ -149,15 +164,7 @@ inline void setOrientation
     const vector& n
 )
 {
-    // |q|^2 = 1 + eps, eps ~ (|Omega| dt)^6/1000: 1/sqrt(1 + eps) by its
-    // series to round-off for |eps| <= 1e-4 (error 35/128 eps^4)
-    const scalar eps =
-        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
-    const scalar norm =
-        mag(eps) <= 1e-4
-      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
-      : 1/Foam::sqrt(1 + eps);
-
+    const scalar norm = inverseNorm(q);
     quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
     vector Lb(invRotate(qn, s.Lw));
     {
@@ -612,8 +619,7 @@ label locateTouch
     {
         ++nSteps;
         qi(tau*invDt, q);
-        const scalar norm =
-            1/Foam::sqrt(q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3]);
+        const scalar norm = inverseNorm(q);
         const quaternion qn
         (
             norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3])
