@@ -1152,7 +1152,6 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     result.kineticEnergyBefore =
         mass*specificKineticEnergy(V, s.Lb, invJm);
 
-
     // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
     // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
     // |dOmega/dt| <= kappa omegaMax^2/sqrt(3), |d2Omega/dt2| <= kappa^2
@@ -1185,7 +1184,6 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
     for (;;)
     {
-
         // Touching: a contact if the lowest point approaches the wall
         if (gap <= eps && !leaving)
         {
