@@ -32,6 +32,25 @@ Foam::NonSphericalRebound::frictionNames
 });
 
 
+// * * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
+
+// The kernel (rebound, contact, locateTouch and what they inline) is
+// compiled twice by GCC's function multi-versioning on x86-64: for
+// x86-64-v3 (AVX2, FMA: three-operand VEX forms and fused multiply-adds)
+// and for the baseline, the loader choosing the one the processor runs.
+// The fused multiply-adds round once where the baseline rounds twice, so
+// the two differ by round-off (the statistics do not: benchmarks/README.md,
+// section Rebound); on one machine the results stay the same for any
+// number of threads.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
+ && (__GNUC__ >= 11)
+    #define reboundKernelClones \
+        __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
+#else
+    #define reboundKernelClones
+#endif
+
+
 // * * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * //
 
 namespace
@@ -116,6 +135,21 @@ inline void freeRate
     dq[3] = 0.5*(q[0]*oz + q[1]*oy - q[2]*ox);
 }
 
+//- 1/|q| of a nearly unit quaternion q (w, x, y, z): |q|^2 = 1 + eps,
+//  eps ~ (|Omega| dt)^6/1000 after a step (and the interpolation error
+//  inside one): 1/sqrt(1 + eps) by its series to round-off for |eps| <=
+//  1e-4 (error 35/128 eps^4), without a square root and a division
+inline scalar inverseNorm(const scalar q[4])
+{
+    const scalar eps =
+        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
+    return
+        mag(eps) <= 1e-4
+      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
+      : 1/Foam::sqrt(1 + eps);
+}
+
+
 //- Set the orientation of s from the nearly unit quaternion q (w, x, y,
 //  z): q normalised, the body-frame angular momentum taken as R^T Lw from
 //  the constant world one Lw (conserved exactly), and q turned in the body
@@ -130,15 +164,7 @@ inline void setOrientation
     const vector& n
 )
 {
-    // |q|^2 = 1 + eps, eps ~ (|Omega| dt)^6/1000: 1/sqrt(1 + eps) by its
-    // series to round-off for |eps| <= 1e-4 (error 35/128 eps^4)
-    const scalar eps =
-        q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3] - 1;
-    const scalar norm =
-        mag(eps) <= 1e-4
-      ? 1 + eps*(-0.5 + eps*(0.375 - 0.3125*eps))
-      : 1/Foam::sqrt(1 + eps);
-
+    const scalar norm = inverseNorm(q);
     quaternion qn(norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3]));
     vector Lb(invRotate(qn, s.Lw));
     {
@@ -250,6 +276,40 @@ inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
 }
 
 
+//- The bounds of the torque-free flight between two contacts, which
+//  depend on its conserved |L| and rotational energy only: computed once
+//  per contact instead of once per step
+struct flightBounds
+{
+    //- The largest |Omega| (maxAngularSpeed)
+    scalar omegaMax;
+    //- The largest sink rate of the lowest point, omegaMax Rb, and its
+    //  reciprocal (0 where it vanishes)
+    scalar sinkRate, invSinkRate;
+    //- The longest step, maxStepAngle/omegaMax
+    scalar dtMax;
+    //- The third-order coefficient E of the gap's lower bound
+    //  (taylorGapBound)
+    scalar E;
+
+    flightBounds
+    (
+        const vector& Lb,
+        const vector& invJm,
+        const scalar Rb,
+        const scalar maxStepAngle,
+        const scalar sinkJerk
+    )
+    :
+        omegaMax(maxAngularSpeed(Lb, invJm)),
+        sinkRate(omegaMax*Rb),
+        invSinkRate(sinkRate > 0 ? 1/sinkRate : 0),
+        dtMax(maxStepAngle/max(omegaMax, VSMALL)),
+        E(sinkJerk*pow3(omegaMax)*Rb/6)
+    {}
+};
+
+
 //- Separated for good: moving away (Vn > 0) with the lowest point above
 //  the wall, and it can never reach the wall again.  The support distance
 //  sigma (the centre's height over the lowest point) changes at
@@ -259,18 +319,20 @@ inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
 //    gap(tau) >= z + Vn tau - Rb sin(min(phi0 + omegaMax tau, pi/2)).
 //  Its minimum over tau >= 0 is at tau = 0 when Vn >= omegaMax Rb
 //  cos(phi0), otherwise where cos(phi0 + omegaMax tau) = Vn/(omegaMax Rb)
+//  (z the height of the centre, gap that of the lowest point)
 inline bool leftForGood
 (
-    const flightState& s,
+    const scalar z,
     const scalar gap,
     const scalar Vn,
     const vector& V,
-    const scalar omegaMax,
-    const scalar Rb
+    const flightBounds& fb,
+    const scalar Rb,
+    const scalar invRb
 )
 {
-    const scalar sinkRate = omegaMax*Rb;
-    if (sinkRate <= SMALL*mag(V) || s.z >= Rb)
+    const scalar sinkRate = fb.sinkRate;
+    if (sinkRate <= SMALL*mag(V) || z >= Rb)
     {
         return true;
     }
@@ -278,27 +340,30 @@ inline bool leftForGood
     {
         return false;
     }
-    const scalar sigma = s.z - gap;
-    if (s.z + Vn*(Rb - sigma)/sinkRate >= Rb)
+    // The tests below multiplied out by the positive sinkRate and
+    // omegaMax (no divisions but by the constants' reciprocals)
+    const scalar sigma = z - gap;
+    if (Vn*(Rb - sigma) >= (Rb - z)*sinkRate)
     {
         // Enough with the looser linear bound sigma0 + omegaMax Rb tau
         return true;
     }
-    const scalar sinPhi0 = min(sigma/Rb, 1);
+    const scalar sinPhi0 = min(sigma*invRb, 1);
     const scalar cosPhi0 = Foam::sqrt(1 - sqr(sinPhi0));
-    const scalar c = Vn/sinkRate;
-    if (c >= cosPhi0)
+    if (Vn >= cosPhi0*sinkRate)
     {
         return true;
     }
-    // The minimum at phiMin = acos(c) after phiMin - phi0 = asin(y),
-    // y = sin(phiMin - phi0); asin(y) >= y + y^3/6 for y in [0, 1] gives a
-    // lower bound of the centre's rise there without inverse functions
-    // (short of it by about 3/40 y^5: slightly conservative)
+    // The minimum at phiMin = acos(c), c = Vn/sinkRate, after phiMin - phi0
+    // = asin(y), y = sin(phiMin - phi0); asin(y) >= y + y^3/6 for y in
+    // [0, 1] gives a lower bound of the centre's rise there without
+    // inverse functions (short of it by about 3/40 y^5: slightly
+    // conservative)
+    const scalar c = Vn*fb.invSinkRate;
     const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
     const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        s.z + Vn*(y*(1 + y*y/6))/omegaMax - Rb*sinPhiMin >= 0;
+        (z - Rb*sinPhiMin)*fb.omegaMax + Vn*(y*(1 + y*y/6)) >= 0;
 }
 
 
@@ -497,6 +562,7 @@ struct stepInterpolant
 //  velocity), safeguarded by the bracket [lo, hi] with a bisection where
 //  Newton leaves it.  Leaves s at the touch (the interpolant's orientation
 //  set by setOrientation); returns the number of iterations
+reboundKernelClones
 label locateTouch
 (
     const particleShape& shape,
@@ -547,13 +613,13 @@ label locateTouch
     }
 
     const stepInterpolant qi(s0, s, invJm, dt);
+    const scalar invDt = 1/dt;
     scalar q[4];
     for (label iter = 0; iter < 100; ++iter)
     {
         ++nSteps;
-        qi(tau/dt, q);
-        const scalar norm =
-            1/Foam::sqrt(q[0]*q[0] + q[1]*q[1] + q[2]*q[2] + q[3]*q[3]);
+        qi(tau*invDt, q);
+        const scalar norm = inverseNorm(q);
         const quaternion qn
         (
             norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3])
@@ -680,8 +746,9 @@ struct contactEquations
         {
             return false;
         }
-        T1 = (M22*r1 - M12*r2)/det;
-        T2 = (M11*r2 - M12*r1)/det;
+        const scalar invDet = 1/det;
+        T1 = (M22*r1 - M12*r2)*invDet;
+        T2 = (M11*r2 - M12*r1)*invDet;
         return true;
     }
 
@@ -935,6 +1002,7 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+reboundKernelClones
 bool Foam::NonSphericalRebound::contact
 (
     const vector& r,
@@ -1018,7 +1086,7 @@ bool Foam::NonSphericalRebound::contact
 }
 
 
-Foam::scalar Foam::NonSphericalRebound::flightStep
+inline Foam::scalar Foam::NonSphericalRebound::flightStep
 (
     const vector& Lb,
     const scalar gap,
@@ -1033,9 +1101,9 @@ Foam::scalar Foam::NonSphericalRebound::flightStep
     // The rate bound: |Omega| now with a 20% margin for its change over
     // the step, at most omegaMax, times the bounding radius
     const scalar omegaBound = min(omegaMax, 1.2*mag(cmul(invJm, Lb)));
-    const scalar approachBound = max(-Vn, 0) + omegaBound*Rb;
-    dtMin = minStepFraction_*Rb/approachBound;
-    scalar dt = max(max(gap, 0)/approachBound, dtMin);
+    const scalar invApproachBound = 1/(max(-Vn, 0) + omegaBound*Rb);
+    dtMin = minStepFraction_*Rb*invApproachBound;
+    scalar dt = max(max(gap, 0)*invApproachBound, dtMin);
     dtCap = GREAT;
     if (omegaBound > 0)
     {
@@ -1049,6 +1117,7 @@ Foam::scalar Foam::NonSphericalRebound::flightStep
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+reboundKernelClones
 Foam::reboundResult Foam::NonSphericalRebound::rebound
 (
     const particleShape& shape,
@@ -1083,8 +1152,6 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     result.kineticEnergyBefore =
         mass*specificKineticEnergy(V, s.Lb, invJm);
 
-    scalar omegaMax = maxAngularSpeed(s.Lb, invJm);
-
     // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
     // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
     // |dOmega/dt| <= kappa omegaMax^2/sqrt(3), |d2Omega/dt2| <= kappa^2
@@ -1104,14 +1171,19 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     const scalar sinkJerk =
         1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
 
+    const scalar invRb = 1/Rb;
+    flightBounds fb(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
+
     // The lowest point after a contact, if it no longer approaches the
     // wall (no new contact there: the test contact() would make first)
     bool leaving = false;
 
+    // The height of the lowest point over the wall, kept with the state
+    // (unchanged by a contact; that of a step's end unless a touch moved it)
+    scalar gap = s.z - shape.supportDistance(-s.nb);
+
     for (;;)
     {
-        const scalar gap = s.z - shape.supportDistance(-s.nb);
-
         // Touching: a contact if the lowest point approaches the wall
         if (gap <= eps && !leaving)
         {
@@ -1134,7 +1206,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 ++result.nContacts;
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
-                omegaMax = maxAngularSpeed(s.Lb, invJm);
+                fb = flightBounds(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
                 s.Lw = rotate(s.q, s.Lb);
                 s.twoE = s.Lb & cmul(invJm, s.Lb);
 
@@ -1150,19 +1222,15 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         leaving = false;
         const scalar Vn = n & V;
 
-        if (Vn > 0 && leftForGood(s, gap, Vn, V, omegaMax, Rb))
+        if (Vn > 0 && leftForGood(s.z, gap, Vn, V, fb, Rb, invRb))
         {
             result.separated = true;
             break;
         }
 
         // The lower bound of the gap over the longest step
-        const scalar dtMax = maxStepAngle_/max(omegaMax, VSMALL);
-        const taylorGapBound g
-        (
-            shape, s, gap, Vn, invJm,
-            sinkJerk*pow3(omegaMax)*Rb/6
-        );
+        const scalar dtMax = fb.dtMax;
+        const taylorGapBound g(shape, s, gap, Vn, invJm, fb.E);
         scalar gMax = 0;
         const scalar mMax = g.margin(dtMax, gMax);
         if (Vn > 0 && gap >= 0 && mMax > 0)
@@ -1171,15 +1239,13 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             // positive at both ends), and none after it by the bound of
             // leftForGood from the lowest point's largest possible sink at
             // dtMax: separated for good now
-            flightState sMax(s);
-            sMax.z += Vn*dtMax;
-            if (leftForGood(sMax, gMax, Vn, V, omegaMax, Rb))
+            if (leftForGood(s.z + Vn*dtMax, gMax, Vn, V, fb, Rb, invRb))
             {
                 result.separated = true;
                 break;
             }
         }
-        if (Vn <= 0 && omegaMax*Rb <= VSMALL)
+        if (Vn <= 0 && fb.sinkRate <= VSMALL)
         {
             // Sliding along the wall without rotating: never separates
             result.separated = false;
@@ -1199,8 +1265,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         scalar dtMin = 0, dtCap = 0;
         scalar dt =
-            flightStep(s.Lb, gap, Vn, invJm, omegaMax, Rb, dtMin, dtCap);
-        if (omegaMax > 0)
+            flightStep(s.Lb, gap, Vn, invJm, fb.omegaMax, Rb, dtMin, dtCap);
+        if (fb.omegaMax > 0)
         {
             const scalar safe =
                 taylorSafeStep(g, gap, floor - eps, dtMax, mMax);
@@ -1211,15 +1277,16 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         const flightState s0(s);
         advance(s, dt, invJm, n, V);
 
-        const scalar gapNew = s.z - shape.supportDistance(-s.nb);
-        if (gapNew < floor - eps)
+        gap = s.z - shape.supportDistance(-s.nb);
+        if (gap < floor - eps)
         {
             const scalar target = floor - 0.75*eps;
             result.nRootSteps += locateTouch
             (
-                shape, s0, dt, gapNew - target, target, eps, Vn, invJm, n,
+                shape, s0, dt, gap - target, target, eps, Vn, invJm, n,
                 V, s
             );
+            gap = s.z - shape.supportDistance(-s.nb);
         }
     }
 
