@@ -172,6 +172,25 @@ def test_weight_independence(cooling: Path, tmp_path: Path) -> None:
     assert 0 < drift < 0.05
 
 
+def test_optical_depth_reported_and_warned(cooling: Path) -> None:
+    # A parcel's optical depth w pi d^2/A (A its cell's area projected along
+    # its velocity): in this 2D box of 1 mm x 1 mm x 1 mm cells, A = L H
+    # (|v_x| + |v_y|)/|v_xy|, so the largest over 8000 isotropic parcels is
+    # within 1e-3 of w pi d^2/(L H), w = n V_box/nParcels = 4 (by hand): far
+    # below the warning's 0.3
+    run(["./Allrun"], cwd=cooling)
+    log = (cooling / "log.dustyParcelFoam").read_text()
+    import re
+
+    found = re.findall(r"largest optical depth of a parcel sharing its cell (\S+)", log)
+    assert len(found) == 1, log[-1500:]
+    w = 2e12 * (4e-3 * 4e-3 * 1e-3) / 8000
+    expected = w * math.pi * (10e-6) ** 2 / (1e-3 * 1e-3)
+    assert expected == pytest.approx(1.2566e-3, rel=1e-4)
+    assert 0.999 * expected < float(found[0]) <= expected * (1 + 1e-9)
+    assert "collide as one" not in log
+
+
 def test_momentum_conserved_equal_weights(cooling: Path) -> None:
     params, _ = run_case(cooling)
     p = C.read_momentum(cooling)

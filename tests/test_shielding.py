@@ -14,6 +14,13 @@ the wall takes 1.45 times the converged energy. Checked against the small-
 step limit (0.0125 us, one collision per step: the wall cells of 19 um are
 crossed in >= 2.6 steps there).
 
+These small clouds are not converged in the number of parcels (a parcel of
+the wall cells carries so many real particles that it collides as one; the
+run warns): the shielding grows with the parcels (coarse, 3000 / 12000 /
+48000 parcels: wall-energy fraction 0.194 / 0.120 / 0.106,
+doc/paper-claims.md), so the assertions below are about its presence and
+its convergence in the step, not its size.
+
 The paper finds shielding at alpha_p = 1e-3 and none at 1e-4. With
 the reading of a_n of doc/model-readings.md sect. 1, near-normal impacts at ~580 m/s keep ~1 % of the
 normal velocity: the rebounded particles crawl away at ~5 m/s and the layer
@@ -88,6 +95,8 @@ def steps(coarse_gas_case: Path, tmp_path_factory: pytest.TempPathFactory) -> di
             if courant is None:
                 log = (case / "log.dustyParcelFoam").read_text()
                 assert "collision steps in" in log and "for maxCourant 0.25" in log, log[-1500:]
+                # the wall cells' parcels are optically thick at 1500 parcels: said
+                assert "collide as one, so the collisions depend on the number of parcels" in log
         loss[name] = sum(values) / len(values)
     return loss
 

@@ -107,13 +107,14 @@ def markdown(result: dict[str, object]) -> str:
     assert isinstance(rows, list)
     head = "| gas level (cells) | Δt [μs] | maxCourant | " + " | ".join(MEASURES.values()) + " |"
     lines = [f"DSMC at α_p∞ = 10⁻³, {result['shape']}s of 10 μm, {result['parcels']} parcels × "
-             f"{result['seeds']} seeds per row (mean ± s.e. over the seeds).", "", head,
+             f"{result['seeds']} seeds per row (mean ± s.e. over the seeds); maxCourant 0: one collision "
+             "per time step, 'tutorial': the particle tutorial's dsmcCoeffs/maxCourant.", "", head,
              "|" + "---|" * (len(MEASURES) + 3)]
     for r in rows:
         cells = " | ".join(f"{r[k][0]:.4g} ± {r[k][1]:.2g}" for k in MEASURES)
         co = r.get("maxCourant")
         lines.append(f"| {r['level']} ({r['cells']}) | {r['deltaT'] * 1e6:g} | "
-                     f"{'0.5 (tutorial)' if co is None else f'{co:g}'} | {cells} |")
+                     f"{'tutorial' if co is None else f'{co:g}'} | {cells} |")
     return "\n".join(lines) + "\n"
 
 

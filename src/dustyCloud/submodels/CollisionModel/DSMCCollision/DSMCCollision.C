@@ -271,7 +271,9 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     nCollisionStepsTotal_(0),
     stepsMax_(0),
     courantMax_(0),
-    warnedDt_(false)
+    opticalDepthMax_(0),
+    warnedDt_(false),
+    warnedDepth_(false)
 {
     const dictionary& coeffs = this->coeffDict();
 
@@ -377,6 +379,8 @@ Foam::DSMCCollision<CloudType>::~DSMCCollision()
                 << "; largest Courant number of a parcel in a"
                 << " time step " << courantMax_ << endl;
         }
+        Info<< "dsmc: largest optical depth of a parcel sharing its cell "
+            << returnReduce(opticalDepthMax_, maxOp<scalar>()) << endl;
     }
 }
 
@@ -669,11 +673,6 @@ Foam::label Foam::DSMCCollision<CloudType>::collideInCell
 template<class CloudType>
 Foam::label Foam::DSMCCollision<CloudType>::nCollisionSteps(const scalar dt)
 {
-    if (maxCourant_ <= 0)
-    {
-        return 1;
-    }
-
     CloudType& cloud = this->owner();
     const fvMesh& mesh = cloud.mesh();
     const cellList& cells = mesh.cells();
@@ -681,12 +680,25 @@ Foam::label Foam::DSMCCollision<CloudType>::nCollisionSteps(const scalar dt)
     const scalarField& V = mesh.V();
     const Vector<label>& solutionD = mesh.solutionD();
 
-    // The largest Courant number dt (1/2) sum_f |S_f . U|/V of a parcel
-    // (the fraction of its cell it crosses in dt along its velocity: V over
-    // the cell's projected area).  Every parcel, not only those sharing a
-    // cell now: a fast parcel alone in its cell may cross a crowded one
-    // within the step
+    // The parcels per cell (only those sharing a cell collide)
+    cursor_ = 0;
+    for (const parcelType& p : cloud)
+    {
+        ++cursor_[p.cell()];
+    }
+
+    // Per parcel, with A = (1/2) sum_f |S_f . v|/|v| its cell's area
+    // projected along its velocity v:
+    //  - the Courant number dt |v| A/V (the fraction of the cell crossed in
+    //    dt), whose largest over all parcels sets the collision steps
+    //    (every parcel: a fast parcel alone in its cell may cross a
+    //    crowded one within the step);
+    //  - for a parcel sharing its cell, its optical depth w pi (2 r)^2/A
+    //    (the expected collisions of a particle crossing the cell with the
+    //    parcel's w real particles spread over it)
     scalar coMax = 0;
+    scalar depthMax = 0;
+    label depthCell = -1;
     for (const parcelType& p : cloud)
     {
         const label celli = p.cell();
@@ -706,7 +718,41 @@ Foam::label Foam::DSMCCollision<CloudType>::nCollisionSteps(const scalar dt)
             flux += mag(Sf[facei] & U);
         }
         coMax = max(coMax, 0.5*flux*dt/V[celli]);
+
+        if (cursor_[celli] >= 2 && flux > 0)
+        {
+            const scalar depth =
+                p.nParticle()*constant::mathematical::pi*sqr(2*p.rEq())
+               *2*mag(U)/flux;
+            if (depth > depthMax)
+            {
+                depthMax = depth;
+                depthCell = celli;
+            }
+        }
     }
+
+    if (depthMax > opticalDepthMax_)
+    {
+        opticalDepthMax_ = depthMax;
+    }
+    if (depthMax > opticalDepthWarning && !warnedDepth_)
+    {
+        warnedDepth_ = true;
+        WarningInFunction
+            << "cell " << depthCell << " at t = " << mesh.time().timeName()
+            << ": a parcel of optical depth " << depthMax << " (above "
+            << opticalDepthWarning << ": its nParticle real particles"
+            << " collide as one, so the collisions depend on the number of"
+            << " parcels; about " << ceil(depthMax/opticalDepthWarning)
+            << " times the parcels bring it below)" << endl;
+    }
+
+    if (maxCourant_ <= 0)
+    {
+        return 1;
+    }
+
     reduce(coMax, maxOp<scalar>());
     courantMax_ = max(courantMax_, coMax);
 

@@ -125,8 +125,25 @@ Description
     case (coarse gas, 10 um spheres at alpha 1e-3, sphereRebound, 0.1 us
     steps) the wall-energy fraction is 0.41 colliding once per step, 0.266
     with maxCourant 0.5, 0.280 with 0.25, against 0.284 of undivided steps
-    of 0.0125 us (tests/test_shielding.py); maxCourant 0.25 cost 2.4 times
-    the undivided 0.1 us step there, the undivided 0.0125 us step 6 times.
+    of 0.0125 us (tests/test_shielding.py); maxCourant 0.25 cost 3.2 times
+    the undivided 0.1 us step there, the undivided 0.0125 us step 7.2 times.
+
+    Parcel weights.  A parcel of nParticle = w real particles collides as
+    one: an accepted collision moves all w of them.  Its statistics are
+    those of the real particles only where a parcel's optical depth
+
+    \f[
+        X_p = \frac{w_p \pi (2 r_p)^2}{A_p}
+    \f]
+
+    is small, A_p the area of its cell projected along its velocity (X_p
+    is the expected number of collisions of a particle that crosses the
+    cell with the parcel's w particles spread over it).  Where the
+    parcels are few per cell and X_p is of order one, as in the wall cells
+    of the rebounded layer ahead of a stagnation point, the collisions
+    depend on the number of parcels (doc/paper-claims.md: the shielding of
+    the cylinder); the run reports the largest X_p of a parcel sharing its
+    cell and warns once above opticalDepthWarning.
 
     Random numbers: a counter-based hash (splitmix64) of (seed, time index,
     cell, draw number), no generator state: a run is reproducible, and a
@@ -229,6 +246,10 @@ class DSMCCollision
 public:
 
     typedef typename CloudType::parcelType parcelType;
+
+    //- Optical depth of a parcel above which the run warns (see
+    //  Description: Parcel weights)
+    static constexpr scalar opticalDepthWarning = 0.3;
 
 
     //- Counter-based random numbers: splitmix64 of a key and a counter
@@ -348,9 +369,14 @@ private:
         label nCollisionStepsTotal_;
         label stepsMax_;
         scalar courantMax_;
+        //- Largest optical depth of a parcel sharing its cell (this rank)
+        scalar opticalDepthMax_;
 
         //- A cell had more than one collision per particle in a step
         bool warnedDt_;
+
+        //- A parcel's optical depth exceeded opticalDepthWarning
+        bool warnedDepth_;
 
 
     // Private Member Functions
