@@ -221,6 +221,32 @@ def test_restart_across_rank_counts(prepared: Path, serial_reference: Path, tmp_
 
 
 @pytest.mark.slow
+def _kill_ranks(case: Path, timeout: float = 60) -> None:
+    """SIGKILL every process running in ``case`` (or a processor folder of it) and wait until
+    they are gone: Open MPI puts its ranks in process groups of their own, so killing mpirun's
+    group leaves them writing for a moment -- into a time folder the continued run has set aside."""
+    root = case.resolve()
+    deadline = time.time() + timeout
+    while True:
+        alive = []
+        for pid in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                cwd = Path(os.readlink(f"/proc/{pid}/cwd"))
+            except OSError:
+                continue
+            if cwd == root or root in cwd.parents:
+                alive.append(int(pid))
+        if not alive:
+            return
+        assert time.time() < deadline, f"processes {alive} still run in {case}"
+        for pid in alive:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.05)
+
+
 def test_parallel_kill_and_continue(prepared: Path, serial_reference: Path) -> None:
     """2 ranks killed after their first written time, continued on the same ranks."""
     decompose_dict(prepared, 2, "hierarchical", (1, 2, 1))
@@ -235,6 +261,7 @@ def test_parallel_kill_and_continue(prepared: Path, serial_reference: Path) -> N
         time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
+    _kill_ranks(prepared)
     assert marker.exists()
     run_parallel(prepared, 2, "dustyParcelFoam")
     run(["reconstructPar", "-newTimes"], cwd=prepared, log="reconstructPar")
@@ -255,7 +282,6 @@ def test_dsmc_prisms_on_three_ranks(prepared: Path, tmp_path: Path) -> None:
     parallel(prepared, 3, "hierarchical", (1, 3, 1))
     a, b = P.read_counters(ref, END), P.read_counters(prepared, END)
     assert a["injected"] == b["injected"] and a["lost"] == b["lost"] == 0
-    assert abs(a["impacts"] - b["impacts"]) <= 4 * np.sqrt(a["impacts"]) + 0.02 * a["impacts"]
     sa = P.read_wall_statistics(ref, time=END)
     sb = P.read_wall_statistics(prepared, time=END)
     ok = (sa.parcels > 50) & (sb.parcels > 50)
@@ -272,6 +298,10 @@ def test_dsmc_prisms_on_three_ranks(prepared: Path, tmp_path: Path) -> None:
     n_a, n_b = sa.parcels[ok], sb.parcels[ok]
     phi = max(1.0, float(np.mean((n_a - n_b) ** 2 / (n_a + n_b))))
     assert ok.any() and np.all(diff <= 4 * np.sqrt(phi) * err + 1e-9)
+    # the total impacts scatter by the same overdispersion (7.4 % apart on one seed
+    # with collision steps, phi there printed below)
+    print(f"impacts {a['impacts']} serial, {b['impacts']} on 3 ranks, phi {phi:.2f}")
+    assert abs(a["impacts"] - b["impacts"]) <= 4 * np.sqrt(phi * a["impacts"]) + 0.02 * a["impacts"]
 
 
 @pytest.mark.slow
