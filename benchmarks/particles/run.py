@@ -534,6 +534,7 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
     import matplotlib.pyplot as plt
 
     if "a" in res:
+        target = float(next(iter(res["a"].values())).get("target", 0.02))  # type: ignore[union-attr]
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         for ax, d in zip(axes, ("10", "1")):
             for s in SOLVERS:
@@ -544,7 +545,7 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
                     g = [x for x in group_rows(v["rows"]) if x["dt"] == dt]  # type: ignore[index]
                     ax.loglog([x["cpu_s"] for x in g], [max(x["l2"], 1e-4) for x in g], mk + "-",
                               label=f"{s}, dt {dt:g}")
-            ax.axhline(float(v.get("target", 0.02)), color="k", ls="--", lw=0.8)  # type: ignore[arg-type]
+            ax.axhline(target, color="k", ls="--", lw=0.8)
             ax.set_xlabel("CPU time of the run [s] (mean over seeds)")
             ax.set_ylabel("L2 of ΔE/E(θ) vs own reference")
             ax.set_title(f"{d} μm spheres")
@@ -658,7 +659,7 @@ def main(argv: list[str] | None = None) -> int:
                   [25, 50, 100, 200, 400, 800] if full else [100, 400])
         res["a"] = part_a(
             b, ladder, [1e-6, 2.5e-7] if full else [1e-6], end, 3 if full else 1,
-            tuple(float(x) * 1e-6 for x in args.sizes.split(",")),
+            tuple(float(x) / 1e6 for x in args.sizes.split(",")),
         )
         for key, v in res["a"].items():
             v["target"] = args.target  # type: ignore[index]
