@@ -37,7 +37,8 @@ from dustyfoam.particles import read_counters, read_wall_statistics, summary_com
 PARTICLES = PROJECT_DIR / "tutorials" / "cylinderM3" / "particles"
 
 #: Time step with collisions: the collision time in the layer of rebounded
-#: particles at alpha_p = 1e-3 is ~0.2 us
+#: particles at alpha_p = 1e-3 is ~0.2 us; the model's collision steps
+#: (dsmcCoeffs/maxCourant) divide it where parcels cross small cells
 COLLISION_DT = 1e-7
 
 SHAPES = {
