@@ -751,6 +751,10 @@ def markdown(records: list[dict[str, object]], meta: dict[str, object], pictures
         f"before, {meta['load_after']} after); finished runs are reused, and the cylinder runs of the table took "
         f"{meta.get('runs_wall_time_s', '?')} s of wall time in all when they were made (each case's "
         f"`postProcessing/wallTime.txt`).", "",
+        "The collisional configurations (`*_dsmc_*`) are not converged in the number of parcels: a parcel "
+        "collides as one, and at these N the parcels in the wall cells of the rebounded layer are optically "
+        "thick (their runs warn); with more parcels the shielding grows (doc/paper-claims.md, \"Collisions: "
+        "time step, parcels and cells\"). Their numbers are those of their N, not predictions.", "",
         "| reading | claim | paper | key numbers (mean ± s.e. over the seeds) | verdict | rule |",
         "|---|---|---|---|---|---|",
     ]
