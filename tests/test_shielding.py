@@ -17,9 +17,9 @@ crossed in >= 2.6 steps there).
 These small clouds are not converged in the number of parcels (a parcel of
 the wall cells carries so many real particles that it collides as one; the
 run warns): the shielding grows with the parcels (coarse, 3000 / 12000 /
-48000 parcels: wall-energy fraction 0.194 / 0.120 / 0.106,
-doc/paper-claims.md), so the assertions below are about its presence and
-its convergence in the step, not its size.
+48000 parcels: wall-energy fraction 0.194 / 0.120 / 0.106; medium 0.303 /
+0.166 / 0.108, doc/paper-claims.md), so the assertions below are about its
+presence and its convergence in the step, not its size.
 
 The paper finds shielding at alpha_p = 1e-3 and none at 1e-4. With
 the reading of a_n of doc/model-readings.md sect. 1, near-normal impacts at ~580 m/s keep ~1 % of the
