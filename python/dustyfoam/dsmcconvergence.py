@@ -7,7 +7,7 @@ claims' cylinder configuration with DSMC collisions at alpha_p_inf = 1e-3
 the converged gas of each named level (from the cache) with each named
 particle time step (``level:deltaT``) and, optionally, the collision steps'
 Courant bound ``dsmcCoeffs/maxCourant`` (``level:deltaT:maxCourant``; 0
-collides once per time step; without it the tutorial's 0.5), K independent
+collides once per time step; without it the tutorial's 0.25), K independent
 seeds each, and writes the claims'
 measures of every run -- the wall-energy fraction over theta <= 30 deg, the
 upstream reach p95 of the rebounded particles, the rebounded layer's
@@ -23,7 +23,10 @@ stagnation point is 0.03-0.1 mm thick and densest in the wall cells (10-20
 um high), which the incoming parcels cross in less than a step of 0.1 us:
 colliding once per time step (``:0``), the shielding depends on the step;
 divided into collision steps of Courant number <= maxCourant it does not.
-The cells (the studies' gas level) must be checked too.
+The parcels must be checked too (``--parcels``): at a few thousand, the
+parcels in the wall cells are optically thick (each collides as one), the
+shielding grows with their number and depends on the cells through the
+parcels per cell (coarse and medium agree at 48 000).
 """
 
 from __future__ import annotations
@@ -54,7 +57,7 @@ Run = tuple[str, float, "float | None"]
 DEFAULT_RUNS = ("coarse:1e-7:0", "coarse:1.25e-8:0", "coarse:1e-7", "coarse:5e-8",
                 "medium:1e-7:0", "medium:6.25e-9:0", "medium:1e-7", "medium:5e-8", "fine:1e-7")
 """Once per time step (``:0``) down to the step where the result stops changing,
-and with collision steps (the tutorial's maxCourant 0.5) at two time steps, on
+and with collision steps (the tutorial's maxCourant 0.25) at two time steps, on
 coarse and medium; fine with collision steps (the cells)."""
 
 
