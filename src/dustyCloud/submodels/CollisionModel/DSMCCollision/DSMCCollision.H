@@ -97,7 +97,7 @@ Description
     the thin dense layer of slowly rebounded particles ahead of a wall
     (wall cells a few um high, incoming parcels at ~600 m/s) the
     incoming parcels then skip most of the layer before hitting the wall,
-    and the shielding depends on the step and the cells (measured on the
+    and the shielding depends on the step (measured on the
     cylinder case: the wall-energy fraction of 10 um spheres at
     alpha 1e-3 fell from 0.51 to 0.32 as dt went from 0.1 to 0.025 us on
     the medium gas).  The DSMC requirement that a particle move a
@@ -141,9 +141,12 @@ Description
     cell with the parcel's w particles spread over it).  Where the
     parcels are few per cell and X_p is of order one, as in the wall cells
     of the rebounded layer ahead of a stagnation point, the collisions
-    depend on the number of parcels (doc/paper-claims.md: the shielding of
-    the cylinder); the run reports the largest X_p of a parcel sharing its
-    cell and warns once above opticalDepthWarning.
+    depend on the number of parcels, and through the parcels per cell on
+    the cells (the cylinder's wall-energy fraction at alpha 1e-3: 0.194 on
+    the coarse and 0.303 on the medium gas with 3000 parcels, 0.106 and
+    0.108 with 48 000; doc/paper-claims.md); the run reports the largest
+    X_p of a parcel sharing its cell and warns once above
+    opticalDepthWarning.
 
     Random numbers: a counter-based hash (splitmix64) of (seed, time index,
     cell, draw number), no generator state: a run is reproducible, and a
