@@ -172,7 +172,7 @@ def test_weight_independence(cooling: Path, tmp_path: Path) -> None:
     assert 0 < drift < 0.05
 
 
-def test_optical_depth_reported_and_warned(cooling: Path) -> None:
+def test_optical_depth_reported_without_warning(cooling: Path) -> None:
     # A parcel's optical depth w pi d^2/A (A its cell's area projected along
     # its velocity): in this 2D box of 1 mm x 1 mm x 1 mm cells, A = L H
     # (|v_x| + |v_y|)/|v_xy|, so the largest over 8000 isotropic parcels is

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -86,12 +87,13 @@ def run_name(level: str, dt: float, courant: float | None) -> str:
     return f"{level}_dt{dt:g}" + ("" if courant is None else f"_co{courant:g}")
 
 
-def run_one(shape: str, run: Run, seed: int, gas: Path, parcels: int, out: Path) -> dict[str, float]:
+def run_one(shape: str, run: Run, seed: int, gas: Path, parcels: int, out: Path,
+            alpha: str = "1e-3", collisions: bool = True) -> dict[str, float]:
     from dustyfoam import studies as S
     from dustyfoam.claims import READINGS, WRITE_INTERVAL, Config, cylinder_measures
 
     level, dt, courant = run
-    config = Config(shape, True)
+    config = Config(shape, collisions, alpha)
     properties = S.seed_properties(seed)
     if courant is not None:
         properties["dsmcCoeffs/maxCourant"] = f"{courant:g}"
@@ -102,26 +104,40 @@ def run_one(shape: str, run: Run, seed: int, gas: Path, parcels: int, out: Path)
     m = cylinder_measures(case)
     summary = json.loads((case / "postProcessing" / "particleSummary.json").read_text())
     return {**{k: float(m[k]) for k in MEASURES if k in m},
-            "impacts_per_parcel": summary["impacts"] / summary["injected"]}
+            "impacts_per_parcel": summary["impacts"] / summary["injected"],
+            "cpu_s": execution_time(case / "log.dustyParcelFoam")}
+
+
+def execution_time(log: Path) -> float:
+    """The solver's last ``ExecutionTime`` (its CPU seconds) in ``log``."""
+    found = re.findall(r"^ExecutionTime = (\S+) s", log.read_text(), re.M)
+    if not found:
+        raise RuntimeError(f"{log}: no ExecutionTime line (did the run finish?)")
+    return float(found[-1])
 
 
 def markdown(result: dict[str, object]) -> str:
     rows = result["rows"]
     assert isinstance(rows, list)
-    head = "| gas level (cells) | Δt [μs] | maxCourant | " + " | ".join(MEASURES.values()) + " |"
-    lines = [f"DSMC at α_p∞ = 10⁻³, {result['shape']}s of 10 μm, {result['parcels']} parcels × "
+    head = "| gas level (cells) | Δt [μs] | maxCourant | " + " | ".join(MEASURES.values()) + " | CPU per run [s] |"
+    collisions = "DSMC" if result.get("collisions", True) else "No collisions"
+    lines = [f"{collisions} at α_p∞ = {result.get('alpha', '1e-3')}, {result['shape']}s of 10 μm, "
+             f"{result['parcels']} parcels × "
              f"{result['seeds']} seeds per row (mean ± s.e. over the seeds); maxCourant 0: one collision "
              "per time step, 'tutorial': the particle tutorial's dsmcCoeffs/maxCourant.", "", head,
-             "|" + "---|" * (len(MEASURES) + 3)]
+             "|" + "---|" * (len(MEASURES) + 4)]
     for r in rows:
         cells = " | ".join(f"{r[k][0]:.4g} ± {r[k][1]:.2g}" for k in MEASURES)
         co = r.get("maxCourant")
+        cpu = r.get("cpu_s")
+        cpu_range = f"{min(cpu):.0f}–{max(cpu):.0f}" if isinstance(cpu, list) and cpu else ""
         lines.append(f"| {r['level']} ({r['cells']}) | {r['deltaT'] * 1e6:g} | "
-                     f"{'tutorial' if co is None else f'{co:g}'} | {cells} |")
+                     f"{'tutorial' if co is None else f'{co:g}'} | {cells} | {cpu_range} |")
     return "\n".join(lines) + "\n"
 
 
-def run(runs: list[Run], shape: str, seeds: int, parcels: int, out: Path, jobs: int) -> dict[str, object]:
+def run(runs: list[Run], shape: str, seeds: int, parcels: int, out: Path, jobs: int,
+        alpha: str = "1e-3", collisions: bool = True) -> dict[str, object]:
     from dustyfoam.claims import gas_level
     from dustyfoam.gascase import converged_case
 
@@ -129,7 +145,8 @@ def run(runs: list[Run], shape: str, seeds: int, parcels: int, out: Path, jobs: 
     gases = {level: converged_case(level) for level in {r[0] for r in runs}}
     tasks = [(r, k) for r in runs for k in range(1, seeds + 1)]
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        results = list(pool.map(lambda t: run_one(shape, t[0], t[1], gases[t[0][0]], parcels, out), tasks))
+        results = list(pool.map(
+            lambda t: run_one(shape, t[0], t[1], gases[t[0][0]], parcels, out, alpha, collisions), tasks))
     rows = []
     for r in runs:
         samples = [res for (r2, _), res in zip(tasks, results) if r2 == r]
@@ -138,8 +155,10 @@ def run(runs: list[Run], shape: str, seeds: int, parcels: int, out: Path, jobs: 
                                   "cells": gas_level(gases[lv]).get("cells", "?")}
         for k in MEASURES:
             row[k] = pooled([s[k] for s in samples])
+        row["cpu_s"] = [s["cpu_s"] for s in samples]
         rows.append(row)
-    result = {"shape": shape, "seeds": seeds, "parcels": parcels, "rows": rows,
+    result = {"shape": shape, "alpha": alpha, "collisions": collisions, "seeds": seeds, "parcels": parcels,
+              "rows": rows,
               "gas_cases": {lv: str(g) for lv, g in gases.items()}}
     (out / "dsmcConvergence.json").write_text(json.dumps(result, indent=1) + "\n")
     (out / "dsmcConvergence.md").write_text(markdown(result))
@@ -154,12 +173,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--shape", default="sphere", choices=("sphere", "ellipsoid", "cutPrism", "prism"))
     parser.add_argument("--seeds", type=int, default=4)
     parser.add_argument("--parcels", type=int, default=3000, help="default: the claims' collisional runs' 3000")
+    parser.add_argument("--alpha", default="1e-3", help="free-stream volume fraction (default the claims' 1e-3)")
+    parser.add_argument("--no-collisions", dest="collisions", action="store_false",
+                        help="the same runs without collisions (the reference of the shielding)")
     parser.add_argument("--out", type=Path, default=OUT)
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args(argv)
     if args.seeds < 2:
         parser.error("--seeds: at least 2 (the standard errors come from the scatter over the seeds)")
-    result = run(args.runs, args.shape, args.seeds, args.parcels, args.out.resolve(), args.jobs)
+    result = run(args.runs, args.shape, args.seeds, args.parcels, args.out.resolve(), args.jobs,
+                 args.alpha, args.collisions)
     print(markdown(result))
     return 0
 

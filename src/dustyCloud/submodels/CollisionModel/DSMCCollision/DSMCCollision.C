@@ -16,6 +16,7 @@ License
 #include "csvFile.H"
 #include "volFields.H"
 #include "zeroGradientFvPatchFields.H"
+#include "meshTools.H"
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
@@ -705,13 +706,7 @@ Foam::label Foam::DSMCCollision<CloudType>::nCollisionSteps(const scalar dt)
         // (the velocity in the solved directions: a 2D mesh's empty faces
         // are not crossed)
         vector U(p.U());
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (solutionD[d] == -1)
-            {
-                U[d] = 0;
-            }
-        }
+        meshTools::constrainDirection(mesh, solutionD, U);
         scalar flux = 0;
         for (const label facei : cells[celli])
         {
