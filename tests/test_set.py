@@ -246,6 +246,33 @@ def test_text_editor_rules() -> None:
         dictedit.set_entry(text, "header", "1")
 
 
+def test_remove_entry_keeps_the_rest() -> None:
+    text = (
+        "a 1;\n"
+        "s\n{\n    x 1;    // the x\n    f { type g; }\n    y 2;\n}\n"
+        "b 3; c 4;\n"
+    )
+    t = dictedit.remove_entry(text, "s/f")
+    assert t == "a 1;\ns\n{\n    x 1;    // the x\n    y 2;\n}\nb 3; c 4;\n"
+    assert dictedit.remove_entry(t, "s/x") == "a 1;\ns\n{\n    y 2;\n}\nb 3; c 4;\n"
+    assert dictedit.remove_entry(text, "b") == text.replace("b 3; ", "")
+    assert dictedit.remove_entry(text, "c") == text.replace(" c 4;", "")
+    with pytest.raises(dictedit.DictEditError, match="unknown entry 's/z'"):
+        dictedit.remove_entry(text, "s/z")
+
+
+def test_remove_needs_no_included_file(tmp_path: Path) -> None:
+    """A function removed from a fresh copy of the tutorial (its #included
+    caseParameters not imported yet, as in a clean clone); foamDictionary
+    -remove would fail there."""
+    case = copy_case(TUTORIALS / "cylinderM3" / "particles", tmp_path / "particles")
+    (case / "constant" / "caseParameters").unlink(missing_ok=True)
+    edit = dictedit.remove_entries(case, "constant/cloudProperties", ["cloudFunctions/phaseFields"])
+    assert "particlePhaseFields" not in edit.after
+    assert [ln for ln in edit.diff().splitlines() if ln.startswith("-") and not ln.startswith("---")] == [
+        "-    phaseFields     { type particlePhaseFields; averagingStart 0; }"]
+
+
 def test_foamdictionary_set_would_lose_what_set_keeps(tmp_path: Path) -> None:
     """Why the command exists: v1912's foamDictionary -set drops comments and digits."""
     case = copy_case(TUTORIALS / "cylinderM3" / "particles", tmp_path / "particles")

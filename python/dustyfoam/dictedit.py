@@ -58,6 +58,8 @@ class Entry:
     value_end: int
     end: int
     children: list[Entry] | None = None
+    start: int = -1
+    """Where the keyword begins."""
 
     @property
     def is_dict(self) -> bool:
@@ -212,6 +214,7 @@ def _entries(s: Scanner, closing: str) -> list[Entry]:
 
 def _entry(s: Scanner) -> Entry:
     """Parse one keyword entry at the scanner's position."""
+    begin = s.pos
     keyword = s.token()
     s.skip_space()
     start = s.pos
@@ -219,10 +222,10 @@ def _entry(s: Scanner) -> Entry:
         s.pos += 1
         children = _entries(s, "}")
         s.pos += 1
-        return Entry(keyword, start, s.pos, s.pos, children)
+        return Entry(keyword, start, s.pos, s.pos, children, begin)
     end = s.primitive_end()
     s.pos = end + 1
-    return Entry(keyword, start, end, s.pos)
+    return Entry(keyword, start, end, s.pos, None, begin)
 
 
 def parse(text: str) -> list[Entry]:
@@ -324,6 +327,44 @@ def set_entry(text: str, path: str, value: str) -> str:
     if not gap:
         return text[:start] + new + text[end:]
     return text[:start] + new + text[end:tail] + gap + text[gap_end:]
+
+
+def remove_entry(text: str, path: str) -> str:
+    """``text`` without the entry ``path`` (its last occurrence), keyword to
+    ``;`` or ``}``, with the rest of its line when only blanks or a comment
+    follow and its line when it stood alone on it."""
+    entry = find(parse(text), path)
+    line_start = text.rfind("\n", 0, entry.start) + 1
+    line_end = text.find("\n", entry.end)
+    line_end = len(text) if line_end < 0 else line_end
+    rest = text[entry.end:line_end].strip()
+    end = line_end if not rest or rest.startswith(("//", "/*")) else entry.end
+    if not text[line_start:entry.start].strip() and end == line_end:
+        return text[:line_start] + text[min(line_end + 1, len(text)):]
+    begin = entry.start
+    if end == line_end:
+        while begin > line_start and text[begin - 1] in " \t":
+            begin -= 1  # the blanks after the entry before it on the line
+    while end < line_end and text[end] in " \t":
+        end += 1  # the blanks up to the next entry on the line
+    return text[:begin] + text[end:]
+
+
+def remove_entries(case: Path, name: str, paths: list[str]) -> Edit:
+    """Remove several entries of one file; an unknown entry is refused before
+    the file is written."""
+    path = resolve_file(Path(case), name)
+    before = text = path.read_text()
+    changes = []
+    for entry in paths:
+        try:
+            old = get_entry(text, entry)
+        except DictEditError as err:
+            raise DictEditError(str(err) + _include_hint(text)) from None
+        text = remove_entry(text, entry)
+        changes.append((entry, old, ""))
+    path.write_text(text)
+    return Edit(path, before, text, changes)
 
 
 def get_entry(text: str, path: str) -> str:

@@ -138,14 +138,18 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
         PARTICLES, case,
         ignore=shutil.ignore_patterns("log.*", "processor*", "postProcessing", "[0-9]*"),
     )
+    # what an earlier run of the tutorial itself left (the imported gas
+    # parameters): the copy starts as a clean clone's
+    _foam(["./Allclean"], case)
     from dustyfoam import dictedit
 
     entries = {"gasCase": f'"{gas}"', "nParcels": str(parcels), **s.entries}
     dictedit.set_entries(case, "constant/cloudParameters", list(entries.items()))
     if s.properties:
         dictedit.set_entries(case, "constant/cloudProperties", list(s.properties.items()))
-    for name in s.functions_off:
-        _foam(["foamDictionary", "constant/cloudProperties", "-entry", f"cloudFunctions/{name}", "-remove"], case)
+    if s.functions_off:
+        dictedit.remove_entries(case, "constant/cloudProperties",
+                                [f"cloudFunctions/{name}" for name in s.functions_off])
     if s.end_time is not None:
         _foam(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", f"{s.end_time}"], case)
     if s.delta_t is not None:
