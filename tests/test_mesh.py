@@ -79,9 +79,9 @@ def test_levels_refine() -> None:
 
 
 def test_ratio_two_family() -> None:
-    """xcoarse, coarse, medium, fine: every direction and the wall resolution refined by 2."""
+    """xcoarse, coarse, medium, fine, xfine: every direction and the wall resolution refined by 2."""
     fs = read_free_stream(PARAMS)
-    names = ("xcoarse", "coarse", "medium", "fine")
+    names = ("xcoarse", "coarse", "medium", "fine", "xfine")
     counts = [cell_count(LEVELS[n], ray_layout(fs, LEVELS[n], Domain())) for n in names]
     for a, b, ca, cb in zip(names, names[1:], counts, counts[1:]):
         la, lb = LEVELS[a], LEVELS[b]

@@ -14,7 +14,7 @@ q_stag and the stagnation-line temperature peak, each level's value, the
 observed order, the Richardson extrapolation and Roache's grid convergence
 index (safety factor 1.25) of the two finest levels, as JSON and as a
 Markdown table. The levels must be three of one constant refinement ratio
-(``xcoarse``, ``coarse``, ``medium``, ``fine``: ratio 2).
+(``xcoarse``, ``coarse``, ``medium``, ``fine``, ``xfine``: ratio 2).
 
 ``init`` replaces the impulsive uniform start (which crashes rhoCentralFoam on
 this case) by the free stream upstream of Billig's predicted bow shock and the
@@ -553,7 +553,7 @@ GRID_QUANTITIES: dict[str, tuple[str, float, str]] = {
 }
 """Quantities of the grid study: label, display scale, format."""
 
-RATIO_FAMILY = ("xcoarse", "coarse", "medium", "fine")
+RATIO_FAMILY = ("xcoarse", "coarse", "medium", "fine", "xfine")
 """Levels of one refinement ratio (2 in every direction)."""
 
 SAFETY_FACTOR = 1.25

@@ -11,7 +11,7 @@ callers -- pytest-xdist workers, several sessions -- wait for the one that is
 running it instead of running it twice.
 
 Grid sequencing: ``medium`` starts from the converged ``coarse`` solution,
-``fine`` and ``paper`` from ``medium`` (``SEQUENCE``), each taken from this cache (run
+``fine`` and ``paper`` from ``medium``, ``xfine`` from ``fine`` (``SEQUENCE``), each taken from this cache (run
 first if missing; a converged entry of either the serial or the parallel
 flavour serves); ``cold=True`` starts from Billig's shock instead. The case's
 ``Allrun.pre`` asks for its source with ``python -m dustyfoam.gascase path``.
@@ -63,7 +63,7 @@ _SOLVER_FILES = (("FOAM_USER_APPBIN", "dustyCentralFoam"), ("FOAM_USER_LIBBIN", 
 """The gas solver and the project's libraries it loads (controlDict's libs and what they link): a
 rebuilt solver is another input."""
 
-SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "paper": "medium"}
+SEQUENCE: dict[str, str] = {"medium": "coarse", "fine": "medium", "xfine": "fine", "paper": "medium"}
 """Level -> the coarser level whose converged solution starts it (others start from Billig's shock)."""
 
 

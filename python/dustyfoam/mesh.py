@@ -25,14 +25,14 @@ contour node, uniform in angle):
 ``n_contour`` cells lie along the contour from the stagnation point to the widest
 section (each half). The mesh is mirror-symmetric about y = 0 node by node.
 
-Levels: ``xcoarse``, ``coarse`` (the default), ``medium`` and ``fine`` refine by
+Levels: ``xcoarse``, ``coarse`` (the default), ``medium``, ``fine`` and ``xfine`` refine by
 2 in every direction (for Richardson extrapolation); ``paper`` is the paper's mesh
 (~250 000 cells in the shock layer, 1000 along the contour to the widest
 section, ~15 across the stagnation-point boundary layer).
 
 Usage::
 
-    dustyfoam-mesh [-case DIR] [-level xcoarse|coarse|medium|fine|paper] [-first-cell F] [-growth G] [-o FILE]
+    dustyfoam-mesh [-case DIR] [-level xcoarse|coarse|medium|fine|xfine|paper] [-first-cell F] [-growth G] [-o FILE]
 
 reads ``DIR/constant/caseParameters`` (see ``dustyfoam.freestream``) and writes
 MSH 2.2 (``DIR/cylinder.msh`` by default) for ``gmshToFoam``; the patch types
@@ -78,12 +78,13 @@ class MeshLevel:
     """wall-normal growth ratio in the boundary-layer block"""
 
 
-# xcoarse, coarse, medium, fine: a factor-2 sequence (Richardson); paper: the paper's mesh
+# xcoarse, coarse, medium, fine, xfine: a factor-2 sequence (Richardson); paper: the paper's mesh
 LEVELS: dict[str, MeshLevel] = {
     "xcoarse": MeshLevel(n_contour=30, n_shock=20, n_free=6, first_cell=0.5, growth=1.25**2),
     "coarse": MeshLevel(n_contour=60, n_shock=40, n_free=12, first_cell=0.25, growth=1.25),
     "medium": MeshLevel(n_contour=120, n_shock=80, n_free=24, first_cell=0.125, growth=1.25**0.5),
     "fine": MeshLevel(n_contour=240, n_shock=160, n_free=48, first_cell=0.0625, growth=1.25**0.25),
+    "xfine": MeshLevel(n_contour=480, n_shock=320, n_free=96, first_cell=0.03125, growth=1.25**0.125),
     "paper": MeshLevel(n_contour=1000, n_shock=90, n_free=30, first_cell=0.05, growth=1.1),
 }
 
