@@ -20,7 +20,9 @@ What the design promises, and what is checked:
   largest value (measured: 1e-12 relative for U, 1e-9 for the orientation
   after 400 steps).
 - With ``dsmc`` the partners are drawn per cell and step from streams of
-  their own, but the order of the parcels in a cell follows their arrival,
+  their own, keyed by the cell's index in the undecomposed mesh (the same
+  stream as in the serial run; no two cells of the ranks alike), but the
+  order of the parcels in a cell follows their arrival,
   which depends on the decomposition: results agree within the statistical
   error.
 - A run written on N ranks, reconstructed, continues on M ranks (or
@@ -298,8 +300,10 @@ def test_dsmc_prisms_on_three_ranks(prepared: Path, tmp_path: Path) -> None:
     n_a, n_b = sa.parcels[ok], sb.parcels[ok]
     phi = max(1.0, float(np.mean((n_a - n_b) ** 2 / (n_a + n_b))))
     assert ok.any() and np.all(diff <= 4 * np.sqrt(phi) * err + 1e-9)
-    # the total impacts scatter by the same overdispersion (7.4 % apart on one seed
-    # with collision steps, phi there printed below)
+    # the total impacts scatter by the same overdispersion (printed below): with
+    # the cells' streams keyed by their undecomposed index, phi 11.6, 9.1, 7.5
+    # and the totals 0.4, 2.0, 1.2 % apart for dsmc seeds 1, 2, 3 (keyed by the
+    # local cell label, which the ranks shared: phi 35-45, totals 6-7 % apart)
     print(f"impacts {a['impacts']} serial, {b['impacts']} on 3 ranks, phi {phi:.2f}")
     assert abs(a["impacts"] - b["impacts"]) <= 4 * np.sqrt(phi * a["impacts"]) + 0.02 * a["impacts"]
 
@@ -398,3 +402,44 @@ def test_parcels_orbiting_a_corner_of_four_ranks(case_copy: Callable[[str], Path
     xa, xb = _positions(ref, last), _positions(case, last)
     assert xa.shape == xb.shape == (2000, 3)
     np.testing.assert_allclose(xa, xb, rtol=0, atol=1e-9 * 4e-3)
+
+
+def _cell_index_table(case: Path) -> np.ndarray:
+    """Rows (rank, serialCellIndex, x, y, z) that Test-serialCellIndex wrote."""
+    return np.loadtxt(case / "serialCellIndex.txt", ndmin=2)
+
+
+@pytest.mark.parametrize("n,split", [(3, (3, 1, 1)), (4, (2, 2, 1))])
+def test_cell_streams_keyed_by_the_serial_cell(case_copy: Callable[[str], Path], n: int,
+                                               split: tuple[int, int, int]) -> None:
+    """The key of a cell's random stream (DSMC pairs, per-cell injection) on n ranks is
+    the index of that cell in the undecomposed mesh: every rank's cell centre equals
+    the serial mesh's centre of the cell with that index, and no two cells share a
+    key (keyed by the local index, cells with the same index on different ranks drew
+    the same numbers). Without the decomposition's cellProcAddressing the keys stay
+    unique (the ranks' concatenated numbering), and the log says so."""
+    ref = case_copy("validation/homogeneousCooling")
+    set_entries(ref, "constant/caseParameters", nCells="24")
+    case = box_on_ranks(ref, f"ranks{n}", n, split, "cooling")
+    exe = "Test-serialCellIndex"
+    run([exe], cwd=case, log="serial")
+    serial_rows = _cell_index_table(case)
+    n_cells = serial_rows.shape[0]
+    assert n_cells > 100 and np.array_equal(serial_rows[:, 1], np.arange(n_cells))
+    serial_centres = serial_rows[:, 2:]
+
+    args = ["mpirun", "--oversubscribe", "-np", str(n), exe, "-parallel"]
+    subprocess.run(args, cwd=case, env=mpirun_env(case), check=True, capture_output=True, timeout=300)
+    rows = _cell_index_table(case)
+    keys = rows[:, 1].astype(int)
+    assert rows.shape[0] == n_cells and len(set(rows[:, 0].astype(int))) == n
+    assert np.array_equal(np.sort(keys), np.arange(n_cells))
+    np.testing.assert_allclose(rows[:, 2:], serial_centres[keys], rtol=0, atol=1e-12 * 4e-3)
+
+    for addr in case.glob("processor*/constant/polyMesh/cellProcAddressing*"):
+        addr.unlink()
+    proc = subprocess.run(args, cwd=case, env=mpirun_env(case), check=True, capture_output=True,
+                          text=True, timeout=300)
+    assert "no cellProcAddressing" in proc.stdout
+    keys = _cell_index_table(case)[:, 1].astype(int)
+    assert np.array_equal(np.sort(keys), np.arange(n_cells))

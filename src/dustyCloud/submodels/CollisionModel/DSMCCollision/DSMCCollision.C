@@ -13,6 +13,7 @@ License
 
 #include "DSMCCollision.H"
 #include "checkedRead.H"
+#include "serialCellIndex.H"
 #include "csvFile.H"
 #include "volFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -234,6 +235,7 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     DustyCollisionModel<CloudType>(dict, cloud, typeName),
     kernel_(this->coeffDict()),
     seed_(0),
+    streamCell_(serialCellIndex(cloud.mesh())),
     resetInterval_
     (
         readCheckedOrDefault
@@ -605,7 +607,7 @@ Foam::label Foam::DSMCCollision<CloudType>::collideInCell
       ? sortSubcells(celli, k0, n)
       : 1;
 
-    counterRandom rnd(seed_, timeIndex, uint64_t(celli));
+    counterRandom rnd(seed_, timeIndex, uint64_t(streamCell_[celli]));
 
     const scalar cand =
         min

@@ -152,8 +152,17 @@ Description
     cell, draw number), no generator state: a run is reproducible, and a
     restart continues the uninterrupted run's random sequence exactly (the
     same parcels in the same order; bitwise with writeFormat binary).
-    Decomposed runs use the local cell labels: statistically, not bitwise,
-    the serial run.  Collisions are cell-local, so they work decomposed.
+    The cell is its index in the undecomposed mesh (serialCellIndex,
+    libdustyCloud: decomposePar's cellProcAddressing): a cell draws the
+    serial run's stream on any number of ranks, and no two cells of
+    different ranks draw the same numbers (keyed by the local cell label,
+    as before, they did: correlated collisions across the ranks; on the
+    cylinder with prisms at alpha 1e-3 the impacts per theta bin of serial
+    and 3-rank runs scattered with an overdispersion of 35-45, now 7.5-11.6
+    over three seeds, that of two serial seeds, ~9).  The parcels' order
+    in a cell follows their arrival, which depends on the decomposition,
+    so decomposed runs equal the serial run statistically, not bitwise.
+    Collisions are cell-local, so they work decomposed.
 
     Cost: one pass over the cloud per step gathers (v, Omega, r, m, w) in
     cloud order, a counting sort by cell packs them cell by cell, the cells'
@@ -303,6 +312,11 @@ private:
         roughSphereCollision kernel_;
 
         uint64_t seed_;
+
+        //- Each cell's index in the undecomposed mesh, the key of its
+        //  random stream (serialCellIndex: no two cells of a decomposed
+        //  case share a stream)
+        labelList streamCell_;
 
         label resetInterval_;
 

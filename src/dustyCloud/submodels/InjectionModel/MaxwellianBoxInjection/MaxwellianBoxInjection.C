@@ -10,6 +10,7 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 \*---------------------------------------------------------------------------*/
 
+#include "serialCellIndex.H"
 #include "MaxwellianBoxInjection.H"
 #include "checkedRead.H"
 #include "particleShape.H"
@@ -129,10 +130,15 @@ void Foam::MaxwellianBoxInjection<CloudType>::injectPerCell()
     const label K = parcelsPerCell_;
     scalarField f(K);
 
+    // Each cell's stream keyed by its undecomposed index (the same parcels
+    // on any number of ranks; no two cells of a decomposed case alike)
+    const labelList streamCell(serialCellIndex(mesh));
+
     forAll(mesh.cells(), celli)
     {
         const boundBox cb(mesh.cells()[celli].points(mesh.faces(), mesh.points()), false);
-        Random rnd(label((seed_*2654435761u + celli*40503u) % 2147483647u));
+        const label key = streamCell[celli];
+        Random rnd(label((seed_*2654435761u + key*40503u) % 2147483647u));
 
         for (label k = 0; k < K; ++k)
         {
