@@ -379,11 +379,11 @@ inline bool leftForGood
 //  stays the lowest (e.g. the one that has just touched and leaves), the
 //  Bezier bound is exact: its own curvature enters, not a worst case over
 //  the body (the second-order bound z + Vn t - h(d0 + t d0') - B t^2/2,
-//  B >= Rb |d''|, before: twice as many minimum steps)
+//  B >= Rb |d''|, before: twice as many minimum steps).  Type: the shape's
+template<particleShape::shapeType Type>
 struct taylorGapBound
 {
     const particleShape& shape;
-    const bool sphere;
     const vector d0;
     const vector d1;
     const vector d2;
@@ -400,7 +400,6 @@ struct taylorGapBound
     )
     :
         shape(shape),
-        sphere(shape.type() == particleShape::shapeType::sphere),
         d0(-s.nb),
         d1(d0 ^ cmul(invJm, s.Lb)),
         d2
@@ -416,7 +415,10 @@ struct taylorGapBound
 
     scalar h(const vector& d) const
     {
-        return sphere ? shape.a()*mag(d) : shape.supportDistance(d);
+        return
+            Type == particleShape::shapeType::sphere
+          ? shape.a()*mag(d)
+          : shape.supportDistanceOf<Type>(d);
     }
 
     //- The smallest of the Bernstein coefficients b1, b2, b3 of the bound
@@ -438,9 +440,10 @@ struct taylorGapBound
 //- The longest step (up to dtMax) over which the third-order bound
 //  (taylorGapBound) proves the gap above thr: dtMax, or the best of two
 //  bisections (each candidate proven on its own interval)
+template<class GapBound>
 inline scalar taylorSafeStep
 (
-    const taylorGapBound& g,
+    const GapBound& g,
     const scalar gap,
     const scalar thr,
     const scalar dtMax,
@@ -561,7 +564,9 @@ struct stepInterpolant
 //  Newton on the step length (the gap's rate is the lowest point's normal
 //  velocity), safeguarded by the bracket [lo, hi] with a bisection where
 //  Newton leaves it.  Leaves s at the touch (the interpolant's orientation
-//  set by setOrientation); returns the number of iterations
+//  set by setOrientation); returns the number of iterations.  Type: the
+//  shape's (one clone per type)
+template<particleShape::shapeType Type>
 reboundKernelClones
 label locateTouch
 (
@@ -582,7 +587,7 @@ label locateTouch
     scalar lo = 0, hi = dt;
     scalar tau = dt;
     {
-        const vector x(shape.supportPoint(-s.nb));
+        const vector x(shape.supportPointOf<Type>(-s.nb));
         const scalar f1 = f;
         const scalar r1 = dt*(Vn + (x & (s.nb ^ cmul(invJm, s.Lb))));
         const scalar f0 = s0.z + (x & s0.nb) - target;
@@ -625,7 +630,7 @@ label locateTouch
             norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3])
         );
         const vector nb(invRotate(qn, n));
-        f = s0.z + Vn*tau - shape.supportDistance(-nb) - target;
+        f = s0.z + Vn*tau - shape.supportDistanceOf<Type>(-nb) - target;
         if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
         {
             break;
@@ -640,7 +645,7 @@ label locateTouch
         }
 
         const vector Omega(cmul(invJm, invRotate(qn, s0.Lw)));
-        const vector x(shape.supportPoint(-nb));
+        const vector x(shape.supportPointOf<Type>(-nb));
         const scalar rate = Vn + (x & (nb ^ Omega));
         scalar next = (rate < 0) ? tau - f/rate : -1;
         if (!(next > lo && next < hi))
@@ -1117,8 +1122,9 @@ inline Foam::scalar Foam::NonSphericalRebound::flightStep
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+template<Foam::particleShape::shapeType Type>
 reboundKernelClones
-Foam::reboundResult Foam::NonSphericalRebound::rebound
+Foam::reboundResult Foam::NonSphericalRebound::reboundOf
 (
     const particleShape& shape,
     const scalar rho,
@@ -1143,7 +1149,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     s.Lb = cmul(Jm, invRotate(s.q, omega));
     s.Lw = rotate(s.q, s.Lb);
     s.twoE = s.Lb & cmul(invJm, s.Lb);
-    s.z = shape.supportDistance(-s.nb);
+    s.z = shape.supportDistanceOf<Type>(-s.nb);
     s.t = 0;
     s.displacement = Zero;
 
@@ -1180,7 +1186,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
     // The height of the lowest point over the wall, kept with the state
     // (unchanged by a contact; that of a step's end unless a touch moved it)
-    scalar gap = s.z - shape.supportDistance(-s.nb);
+    scalar gap = s.z - shape.supportDistanceOf<Type>(-s.nb);
 
     for (;;)
     {
@@ -1191,7 +1197,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             const vector Vb0(Vb);
             label nIter = 0;
             bool contactConverged = true;
-            const vector r(shape.contactPoint(s.nb));
+            const vector r(shape.supportPointOf<Type>(-s.nb));
             if
             (
                 contact
@@ -1230,7 +1236,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         // The lower bound of the gap over the longest step
         const scalar dtMax = fb.dtMax;
-        const taylorGapBound g(shape, s, gap, Vn, invJm, fb.E);
+        const taylorGapBound<Type> g(shape, s, gap, Vn, invJm, fb.E);
         scalar gMax = 0;
         const scalar mMax = g.margin(dtMax, gMax);
         if (Vn > 0 && gap >= 0 && mMax > 0)
@@ -1277,16 +1283,16 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         const flightState s0(s);
         advance(s, dt, invJm, n, V);
 
-        gap = s.z - shape.supportDistance(-s.nb);
+        gap = s.z - shape.supportDistanceOf<Type>(-s.nb);
         if (gap < floor - eps)
         {
             const scalar target = floor - 0.75*eps;
-            result.nRootSteps += locateTouch
+            result.nRootSteps += locateTouch<Type>
             (
                 shape, s0, dt, gap - target, target, eps, Vn, invJm, n,
                 V, s
             );
-            gap = s.z - shape.supportDistance(-s.nb);
+            gap = s.z - shape.supportDistanceOf<Type>(-s.nb);
         }
     }
 
@@ -1299,6 +1305,44 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     result.displacement = s.displacement;
 
     return result;
+}
+
+
+Foam::reboundResult Foam::NonSphericalRebound::rebound
+(
+    const particleShape& shape,
+    const scalar rho,
+    vector& U,
+    vector& omega,
+    quaternion& orientation,
+    const vector& wallNormal
+) const
+{
+    typedef particleShape::shapeType shapeType;
+    switch (shape.type())
+    {
+        case shapeType::sphere:
+            return reboundOf<shapeType::sphere>
+            (
+                shape, rho, U, omega, orientation, wallNormal
+            );
+        case shapeType::ellipsoid:
+            return reboundOf<shapeType::ellipsoid>
+            (
+                shape, rho, U, omega, orientation, wallNormal
+            );
+        case shapeType::prism:
+            return reboundOf<shapeType::prism>
+            (
+                shape, rho, U, omega, orientation, wallNormal
+            );
+        case shapeType::cutPrism:
+            break;
+    }
+    return reboundOf<shapeType::cutPrism>
+    (
+        shape, rho, U, omega, orientation, wallNormal
+    );
 }
 
 

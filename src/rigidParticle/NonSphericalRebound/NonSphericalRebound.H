@@ -290,6 +290,19 @@ private:
             scalar& dtCap
         ) const;
 
+        //- rebound() for a shape of type Type (the kernel compiled once
+        //  per type: no dispatch on the type in its support functions)
+        template<particleShape::shapeType Type>
+        reboundResult reboundOf
+        (
+            const particleShape& shape,
+            const scalar rho,
+            vector& U,
+            vector& omega,
+            quaternion& orientation,
+            const vector& wallNormal
+        ) const;
+
 
 public:
 

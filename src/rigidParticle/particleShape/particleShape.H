@@ -228,9 +228,19 @@ public:
             //  by the body
             inline scalar supportDistance(const vector& d) const;
 
+            //- supportDistance for a shape known to be of type Type (the
+            //  same arithmetic without the dispatch on the type: the
+            //  rebound kernel is compiled once per type)
+            template<shapeType Type>
+            inline scalar supportDistanceOf(const vector& d) const;
+
             //- Support point: the body's farthest point in the unit
             //  direction d (centre of the edge/face where not unique)
             inline vector supportPoint(const vector& d) const;
+
+            //- supportPoint for a shape known to be of type Type
+            template<shapeType Type>
+            inline vector supportPointOf(const vector& d) const;
 
             //- Contact point with a flat wall of unit normal n (from the
             //  wall into the gas): the lowest point, supportPoint(-n)

@@ -13,110 +13,136 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-inline Foam::scalar Foam::particleShape::supportDistance(const vector& d) const
+template<Foam::particleShape::shapeType Type>
+inline Foam::scalar Foam::particleShape::supportDistanceOf
+(
+    const vector& d
+) const
 {
     const scalar a = halfAxes_.x();
     const scalar b = halfAxes_.y();
     const scalar c = halfAxes_.z();
 
+    if (Type == shapeType::sphere)
+    {
+        return a;
+    }
+    if (Type == shapeType::ellipsoid)
+    {
+        return Foam::sqrt
+        (
+            sqr(a*d.x()) + sqr(b*d.y()) + sqr(c*d.z())
+        );
+    }
+    if (Type == shapeType::prism)
+    {
+        return a*mag(d.x()) + b*mag(d.y()) + c*mag(d.z());
+    }
+    // cutPrism: best of the three vertices of the corner facing d: the one
+    // whose cut edge is shortest along d
+    const scalar ex = a*mag(d.x());
+    const scalar ey = b*mag(d.y());
+    const scalar ez = c*mag(d.z());
+    return ex + ey + ez - cut_*Foam::min(ex, Foam::min(ey, ez));
+}
+
+
+inline Foam::scalar Foam::particleShape::supportDistance(const vector& d) const
+{
     switch (type_)
     {
         case shapeType::sphere:
-        {
-            return a;
-        }
+            return supportDistanceOf<shapeType::sphere>(d);
         case shapeType::ellipsoid:
-        {
-            return Foam::sqrt
-            (
-                sqr(a*d.x()) + sqr(b*d.y()) + sqr(c*d.z())
-            );
-        }
+            return supportDistanceOf<shapeType::ellipsoid>(d);
         case shapeType::prism:
-        {
-            return a*mag(d.x()) + b*mag(d.y()) + c*mag(d.z());
-        }
+            return supportDistanceOf<shapeType::prism>(d);
         case shapeType::cutPrism:
-        {
-            // Best of the three vertices of the corner facing d: the one
-            // whose cut edge is shortest along d
-            const scalar ex = a*mag(d.x());
-            const scalar ey = b*mag(d.y());
-            const scalar ez = c*mag(d.z());
-            return ex + ey + ez - cut_*Foam::min(ex, Foam::min(ey, ez));
-        }
+            return supportDistanceOf<shapeType::cutPrism>(d);
     }
 
     return 0;
 }
 
 
-inline Foam::vector Foam::particleShape::supportPoint(const vector& d) const
+template<Foam::particleShape::shapeType Type>
+inline Foam::vector Foam::particleShape::supportPointOf(const vector& d) const
 {
     const scalar a = halfAxes_.x();
 
+    if (Type == shapeType::sphere)
+    {
+        return a*d/mag(d);
+    }
+    if (Type == shapeType::ellipsoid)
+    {
+        const vector D2d(cmptMultiply(cmptMultiply(halfAxes_, halfAxes_), d));
+        const vector Dd(cmptMultiply(halfAxes_, d));
+        return D2d/mag(Dd);
+    }
+
+    // prism, cutPrism
+    const scalar tol = featureTolerance*mag(d);
+
+    // Corner facing d; components along which d vanishes are free (edge or
+    // face touching): their centre is at 0
+    vector p(Zero);
+    bool anyFree = false;
+    for (direction i = 0; i < vector::nComponents; ++i)
+    {
+        if (mag(d[i]) > tol)
+        {
+            p[i] = sign(d[i])*halfAxes_[i];
+        }
+        else
+        {
+            anyFree = true;
+        }
+    }
+
+    if (Type == shapeType::prism || anyFree)
+    {
+        // A free component of a cutPrism means the lowest feature runs
+        // between two cuts: the full corner components stay
+        return p;
+    }
+
+    // cutPrism corner: the three vertices of the cut triangle are the
+    // corner with one component reduced by (1 - cut); the best reduces the
+    // smallest |d_i| h_i.  Ties (an edge or the whole cut face touching)
+    // average the tied vertices.
+    const vector e(cmptMultiply(cmptMag(d), halfAxes_));
+    const scalar eMin = cmptMin(e);
+    const scalar tolE = featureTolerance*cmptSum(e);
+
+    label nTied = 0;
+    for (direction i = 0; i < vector::nComponents; ++i)
+    {
+        if (e[i] - eMin <= tolE) ++nTied;
+    }
+    for (direction i = 0; i < vector::nComponents; ++i)
+    {
+        if (e[i] - eMin <= tolE)
+        {
+            p[i] *= (1 - cut_/nTied);
+        }
+    }
+    return p;
+}
+
+
+inline Foam::vector Foam::particleShape::supportPoint(const vector& d) const
+{
     switch (type_)
     {
         case shapeType::sphere:
-        {
-            return a*d/mag(d);
-        }
+            return supportPointOf<shapeType::sphere>(d);
         case shapeType::ellipsoid:
-        {
-            const vector D2d(cmptMultiply(cmptMultiply(halfAxes_, halfAxes_), d));
-            const vector Dd(cmptMultiply(halfAxes_, d));
-            return D2d/mag(Dd);
-        }
+            return supportPointOf<shapeType::ellipsoid>(d);
         case shapeType::prism:
+            return supportPointOf<shapeType::prism>(d);
         case shapeType::cutPrism:
-        {
-            const scalar tol = featureTolerance*mag(d);
-
-            // Corner facing d; components along which d vanishes are free
-            // (edge or face touching): their centre is at 0
-            vector p(Zero);
-            bool anyFree = false;
-            for (direction i = 0; i < vector::nComponents; ++i)
-            {
-                if (mag(d[i]) > tol)
-                {
-                    p[i] = sign(d[i])*halfAxes_[i];
-                }
-                else
-                {
-                    anyFree = true;
-                }
-            }
-
-            if (type_ == shapeType::prism || anyFree)
-            {
-                // A free component of a cutPrism means the lowest feature
-                // runs between two cuts: the full corner components stay
-                return p;
-            }
-
-            // cutPrism corner: the three vertices of the cut triangle are
-            // the corner with one component reduced by (1 - cut); the best
-            // reduces the smallest |d_i| h_i.  Ties (an edge or the whole
-            // cut face touching) average the tied vertices.
-            const vector e(cmptMultiply(cmptMag(d), halfAxes_));
-            const scalar eMin = cmptMin(e);
-            const scalar tolE = featureTolerance*cmptSum(e);
-
-            label nTied = 0;
-            for (direction i = 0; i < vector::nComponents; ++i)
-            {
-                if (e[i] - eMin <= tolE) ++nTied;
-            }
-            for (direction i = 0; i < vector::nComponents; ++i)
-            {
-                if (e[i] - eMin <= tolE)
-                {
-                    p[i] *= (1 - cut_/nTied);
-                }
-            }
-            return p;
-        }
+            return supportPointOf<shapeType::cutPrism>(d);
     }
 
     return Zero;
