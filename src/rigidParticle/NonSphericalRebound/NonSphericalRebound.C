@@ -198,12 +198,14 @@ inline void setOrientation
 }
 
 
-//- Advance torque-free flight by dt: the classical fourth-order
+//- Advance torque-free flight by dt from s0 into s (every member of s
+//  set: the two alternate without copies): the classical fourth-order
 //  Runge-Kutta method for Euler's equations and the orientation
 //  q' = 1/2 q (0, Omega), then setOrientation.  Translation at the
 //  constant world velocity V
 inline void advance
 (
+    const flightState& s0,
     flightState& s,
     const scalar dt,
     const vector& invJm,
@@ -211,8 +213,9 @@ inline void advance
     const vector& V
 )
 {
-    const scalar L0[3] = {s.Lb.x(), s.Lb.y(), s.Lb.z()};
-    const scalar q0[4] = {s.q.w(), s.q.v().x(), s.q.v().y(), s.q.v().z()};
+    const scalar L0[3] = {s0.Lb.x(), s0.Lb.y(), s0.Lb.z()};
+    const scalar q0[4] =
+        {s0.q.w(), s0.q.v().x(), s0.q.v().y(), s0.q.v().z()};
     scalar L[3], q[4], kL[3], kq[4], sL[3], sq[4];
 
     const scalar h2 = 0.5*dt;
@@ -228,12 +231,14 @@ inline void advance
     freeRate(L, q, invJm, kL, kq);
     const scalar h6 = dt/6;
     for (int i = 0; i < 4; ++i) { q[i] = q0[i] + h6*(sq[i] + kq[i]); }
+    s.Lw = s0.Lw;
+    s.twoE = s0.twoE;
     setOrientation(s, q, invJm, n);
 
     const scalar Vn = n & V;
-    s.z += Vn*dt;
-    s.t += dt;
-    s.displacement += dt*V;
+    s.z = s0.z + Vn*dt;
+    s.t = s0.t + dt;
+    s.displacement = s0.displacement + dt*V;
 }
 
 
@@ -1143,7 +1148,13 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
     const scalar mass = shape.mass(rho);
     const scalar eps = contactTolerance_*Rb;
 
-    flightState s;
+    // The state now (*cur) and after the next step (*next), swapped after
+    // each step (no copy of the state per step)
+    flightState states[2];
+    flightState* cur = &states[0];
+    flightState* next = &states[1];
+    {
+    flightState& s = *cur;
     s.q = orientation.normalized();
     s.nb = invRotate(s.q, n);
     s.Lb = cmul(Jm, invRotate(s.q, omega));
@@ -1152,11 +1163,13 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
     s.z = shape.supportDistanceOf<Type>(-s.nb);
     s.t = 0;
     s.displacement = Zero;
+    }
+    const flightState& s0 = *cur;
 
     vector V(U);
 
     result.kineticEnergyBefore =
-        mass*specificKineticEnergy(V, s.Lb, invJm);
+        mass*specificKineticEnergy(V, s0.Lb, invJm);
 
     // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
     // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
@@ -1178,7 +1191,7 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
         1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
 
     const scalar invRb = 1/Rb;
-    flightBounds fb(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
+    flightBounds fb(s0.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
 
     // The lowest point after a contact, if it no longer approaches the
     // wall (no new contact there: the test contact() would make first)
@@ -1186,10 +1199,12 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
 
     // The height of the lowest point over the wall, kept with the state
     // (unchanged by a contact; that of a step's end unless a touch moved it)
-    scalar gap = s.z - shape.supportDistanceOf<Type>(-s.nb);
+    scalar gap = s0.z - shape.supportDistanceOf<Type>(-s0.nb);
 
     for (;;)
     {
+        flightState& s = *cur;
+
         // Touching: a contact if the lowest point approaches the wall
         if (gap <= eps && !leaving)
         {
@@ -1280,29 +1295,32 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
             // step beyond it unproven, as a minimum step from anywhere
             dt = max(dt, min(safe + dtMin, dtCap));
         }
-        const flightState s0(s);
-        advance(s, dt, invJm, n, V);
+        flightState& s1 = *next;
+        advance(s, s1, dt, invJm, n, V);
 
-        gap = s.z - shape.supportDistanceOf<Type>(-s.nb);
+        gap = s1.z - shape.supportDistanceOf<Type>(-s1.nb);
         if (gap < floor - eps)
         {
             const scalar target = floor - 0.75*eps;
             result.nRootSteps += locateTouch<Type>
             (
-                shape, s0, dt, gap - target, target, eps, Vn, invJm, n,
-                V, s
+                shape, s, dt, gap - target, target, eps, Vn, invJm, n,
+                V, s1
             );
-            gap = s.z - shape.supportDistanceOf<Type>(-s.nb);
+            gap = s1.z - shape.supportDistanceOf<Type>(-s1.nb);
         }
+        std::swap(cur, next);
     }
 
+    const flightState& sEnd = *cur;
     U = V;
-    omega = rotate(s.q, cmul(invJm, s.Lb));
-    orientation = s.q.normalized();
+    omega = rotate(sEnd.q, cmul(invJm, sEnd.Lb));
+    orientation = sEnd.q.normalized();
 
-    result.kineticEnergyAfter = mass*specificKineticEnergy(V, s.Lb, invJm);
-    result.duration = s.t;
-    result.displacement = s.displacement;
+    result.kineticEnergyAfter =
+        mass*specificKineticEnergy(V, sEnd.Lb, invJm);
+    result.duration = sEnd.t;
+    result.displacement = sEnd.displacement;
 
     return result;
 }
