@@ -41,22 +41,16 @@ const Foam::scalar Foam::particleShapePopulation::minAcceptance = 1e-3;
 
 Foam::scalar Foam::particleShapePopulation::sampleRatio(Random& rnd) const
 {
-    // The constructor ensures an acceptance of at least minAcceptance, so
-    // this bound is never reached by a valid law (probability < 1e-43)
-    for (label attempt = 0; attempt < 100000; ++attempt)
-    {
-        const scalar r =
-            ratioMean_ + ratioStandardDeviation_*rnd.GaussNormal<scalar>();
-        if (r >= ratioMin_ && r <= ratioMax_)
-        {
-            return r;
-        }
-    }
+    return sampleRatioOf(rnd);
+}
+
+
+void Foam::particleShapePopulation::ratioDrawsFailed() const
+{
     FatalErrorInFunction
         << "100000 draws of the truncated normal ratio law outside [ratioMin,"
         << " ratioMax] = [" << ratioMin_ << ", " << ratioMax_ << "]"
         << exit(FatalError);
-    return ratioMean_;
 }
 
 
@@ -285,19 +279,7 @@ Foam::vector Foam::particleShapePopulation::sampleHalfAxes
     Random& rnd
 ) const
 {
-    if (type == particleShape::shapeType::sphere)
-    {
-        return vector(a, a, a);
-    }
-
-    scalar bByA = bByA_;
-    scalar cByB = cByB_;
-    if (ratioDistribution_ == ratioDistributionType::truncatedNormal)
-    {
-        bByA = sampleRatio(rnd);
-        cByB = sampleRatio(rnd);
-    }
-    return vector(a, bByA*a, cByB*bByA*a);
+    return sampleHalfAxesOf(type, a, rnd);
 }
 
 

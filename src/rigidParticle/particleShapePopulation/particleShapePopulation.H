@@ -122,6 +122,13 @@ private:
         //- One draw of the truncated normal
         scalar sampleRatio(Random& rnd) const;
 
+        //- The same for any generator with Random's GaussNormal<scalar>()
+        template<class Rng>
+        inline scalar sampleRatioOf(Rng& rnd) const;
+
+        //- FatalError: no draw of the truncated normal inside the range
+        void ratioDrawsFailed() const;
+
         //- Probability of a normal draw inside [ratioMin, ratioMax]
         scalar ratioAcceptance() const;
 
@@ -195,9 +202,77 @@ public:
             Random& rnd
         ) const;
 
+        //- sampleHalfAxes for any generator with Random's
+        //  GaussNormal<scalar>() (the same draws, the same half-axes: the
+        //  sampler's inline copy of Random calls it)
+        template<class Rng>
+        inline vector sampleHalfAxesOf
+        (
+            const particleShape::shapeType type,
+            const scalar a,
+            Rng& rnd
+        ) const;
+
+        //- sample(type, rnd) for any such generator
+        template<class Rng>
+        inline particleShape sampleOf
+        (
+            const particleShape::shapeType type,
+            Rng& rnd
+        ) const
+        {
+            return particleShape(type, sampleHalfAxesOf(type, a_, rnd), cut_);
+        }
+
         //- Write the dictionary entries of the Usage section
         void writeEntries(Ostream& os) const;
 };
+
+
+// * * * * * * * * * * * * * Inline Member Functions * * * * * * * * * * * * //
+
+template<class Rng>
+inline scalar particleShapePopulation::sampleRatioOf(Rng& rnd) const
+{
+    // The constructor ensures an acceptance of at least minAcceptance, so
+    // this bound is never reached by a valid law (probability < 1e-43)
+    for (label attempt = 0; attempt < 100000; ++attempt)
+    {
+        const scalar r =
+            ratioMean_
+          + ratioStandardDeviation_*rnd.template GaussNormal<scalar>();
+        if (r >= ratioMin_ && r <= ratioMax_)
+        {
+            return r;
+        }
+    }
+    ratioDrawsFailed();
+    return ratioMean_;
+}
+
+
+template<class Rng>
+inline vector particleShapePopulation::sampleHalfAxesOf
+(
+    const particleShape::shapeType type,
+    const scalar a,
+    Rng& rnd
+) const
+{
+    if (type == particleShape::shapeType::sphere)
+    {
+        return vector(a, a, a);
+    }
+
+    scalar bByA = bByA_;
+    scalar cByB = cByB_;
+    if (ratioDistribution_ == ratioDistributionType::truncatedNormal)
+    {
+        bByA = sampleRatioOf(rnd);
+        cByB = sampleRatioOf(rnd);
+    }
+    return vector(a, bByA*a, cByB*bByA*a);
+}
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

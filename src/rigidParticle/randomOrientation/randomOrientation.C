@@ -42,24 +42,7 @@ Foam::quaternion Foam::uniformRandomOrientation(Random& rnd)
 
 Foam::quaternion Foam::uniformRandomOrientationMarsaglia(Random& rnd)
 {
-    scalar x1, y1, s1;
-    do
-    {
-        x1 = 2*rnd.sample01<scalar>() - 1;
-        y1 = 2*rnd.sample01<scalar>() - 1;
-        s1 = x1*x1 + y1*y1;
-    } while (s1 >= 1);
-
-    scalar x2, y2, s2;
-    do
-    {
-        x2 = 2*rnd.sample01<scalar>() - 1;
-        y2 = 2*rnd.sample01<scalar>() - 1;
-        s2 = x2*x2 + y2*y2;
-    } while (s2 >= 1 || s2 <= 0);
-
-    const scalar f = Foam::sqrt((1 - s1)/s2);
-    return quaternion(x1, vector(y1, f*x2, f*y2));
+    return uniformRandomOrientationMarsagliaOf(rnd);
 }
 
 

@@ -52,6 +52,32 @@ quaternion uniformRandomOrientation(Random& rnd);
 //- The same distribution by Marsaglia's method; about 5.1 draws of rnd
 quaternion uniformRandomOrientationMarsaglia(Random& rnd);
 
+//- uniformRandomOrientationMarsaglia for any generator with Random's
+//  sample01<scalar>() (the same draws, the same quaternion: the sampler's
+//  inline copy of Random calls it without the library calls per draw)
+template<class Rng>
+inline quaternion uniformRandomOrientationMarsagliaOf(Rng& rnd)
+{
+    scalar x1, y1, s1;
+    do
+    {
+        x1 = 2*rnd.template sample01<scalar>() - 1;
+        y1 = 2*rnd.template sample01<scalar>() - 1;
+        s1 = x1*x1 + y1*y1;
+    } while (s1 >= 1);
+
+    scalar x2, y2, s2;
+    do
+    {
+        x2 = 2*rnd.template sample01<scalar>() - 1;
+        y2 = 2*rnd.template sample01<scalar>() - 1;
+        s2 = x2*x2 + y2*y2;
+    } while (s2 >= 1 || s2 <= 0);
+
+    const scalar f = Foam::sqrt((1 - s1)/s2);
+    return quaternion(x1, vector(y1, f*x2, f*y2));
+}
+
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -24,6 +24,67 @@ License
 
 using Foam::constant::mathematical::pi;
 
+
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- An inline copy of Foam::Random (OpenFOAM v1912) for the trials of a
+//  block: the same generator (Rand48 seeded by the seed), the same
+//  uniform01 (std::uniform_real_distribution) and the same polar
+//  Box-Muller GaussNormal with its cached second value, so the same
+//  draws to the bit, without the library calls of Random per draw
+class blockRandom
+{
+    Foam::Rand48 generator_;
+    std::uniform_real_distribution<Foam::scalar> uniform01_;
+    bool hasGaussSample_;
+    Foam::scalar gaussSample_;
+
+public:
+
+    explicit blockRandom(const Foam::label seed)
+    :
+        generator_(seed),
+        uniform01_(),
+        hasGaussSample_(false),
+        gaussSample_(0)
+    {}
+
+    template<class Type>
+    Type sample01()
+    {
+        return uniform01_(generator_);
+    }
+
+    template<class Type>
+    Type GaussNormal()
+    {
+        if (hasGaussSample_)
+        {
+            hasGaussSample_ = false;
+            return gaussSample_;
+        }
+        Foam::scalar rsq, v1, v2;
+        do
+        {
+            v1 = 2*uniform01_(generator_) - 1;
+            v2 = 2*uniform01_(generator_) - 1;
+            rsq = Foam::sqr(v1) + Foam::sqr(v2);
+        } while (rsq >= 1 || rsq == 0);
+
+        const Foam::scalar fac = Foam::sqrt(-2*Foam::log(rsq)/rsq);
+
+        gaussSample_ = v1*fac;
+        hasGaussSample_ = true;
+
+        return v2*fac;
+    }
+};
+
+} // End anonymous namespace
+
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
 constexpr Foam::label Foam::reboundSampler::nAngleBins;
@@ -179,7 +240,8 @@ void Foam::reboundSampler::sampleBlock
     const particleShape::shapeType type = shapes_[runI % nShapes()];
     const label nHere = min(blockSize_, nTrials_ - inRunI*blockSize_);
 
-    Random rnd(streamSeed(seed_, runI, inRunI));
+    // The draws of Random(streamSeed(...)), by its inline copy
+    blockRandom rnd(streamSeed(seed_, runI, inRunI));
 
     const scalar alpha = alpha1_[angleI]*pi/180;
     const vector U0(speed_*Foam::cos(alpha), -speed_*Foam::sin(alpha), 0);
@@ -198,7 +260,7 @@ void Foam::reboundSampler::sampleBlock
     scalar sphereA = 0;
     if (sphere)
     {
-        const particleShape shape(population_.sample(type, rnd));
+        const particleShape shape(population_.sampleOf(type, rnd));
         sphereA = shape.a();
         sphereClosed = sphereRebound(shape, sphereU, sphereOmega, sphereResult);
     }
@@ -281,8 +343,8 @@ void Foam::reboundSampler::sampleBlock
 
     for (label trial = 0; trial < nHere; ++trial)
     {
-        const particleShape shape(population_.sample(type, rnd));
-        quaternion q(uniformRandomOrientationMarsaglia(rnd));
+        const particleShape shape(population_.sampleOf(type, rnd));
+        quaternion q(uniformRandomOrientationMarsagliaOf(rnd));
         vector U(U0);
         vector omega(omega_);
         const reboundResult r(model_.rebound(shape, rho_, U, omega, q, n));
