@@ -40,10 +40,8 @@ void Foam::particleShape::check(const dictionary* dictPtr) const
     const scalar c = halfAxes_.z();
 
     const bool axesBad = !(c > 0 && b >= c && a >= b && a < GREAT);
-    const bool cutBad =
-        type_ == shapeType::cutPrism && !(cut_ > 0 && cut_ <= 1);
 
-    if (!axesBad && !cutBad)
+    if (inRange())
     {
         return;
     }
@@ -67,87 +65,6 @@ void Foam::particleShape::check(const dictionary* dictPtr) const
             << "); allowed: " << range
             << exit(FatalError);
     }
-}
-
-
-void Foam::particleShape::calcProperties()
-{
-    using constant::mathematical::pi;
-
-    if (type_ == shapeType::sphere)
-    {
-        halfAxes_.y() = halfAxes_.x();
-        halfAxes_.z() = halfAxes_.x();
-    }
-
-    const scalar a = halfAxes_.x();
-    const scalar b = halfAxes_.y();
-    const scalar c = halfAxes_.z();
-
-    // Sums of squares of the other two half-axes, per axis
-    const vector crossSqr(sqr(b) + sqr(c), sqr(a) + sqr(c), sqr(a) + sqr(b));
-
-    switch (type_)
-    {
-        case shapeType::sphere:
-        case shapeType::ellipsoid:
-        {
-            volume_ = 4.0/3.0*pi*a*b*c;
-            inertiaPerMass_ = crossSqr/5.0;
-            boundingRadius_ = a;
-            break;
-        }
-        case shapeType::prism:
-        {
-            volume_ = 8*a*b*c;
-            inertiaPerMass_ = crossSqr/3.0;
-            boundingRadius_ = mag(halfAxes_);
-            break;
-        }
-        case shapeType::cutPrism:
-        {
-            const scalar k = cut_;
-            const scalar k3 = k*k*k;
-
-            // Second moment integral of x^2 over the body, divided by a^3 b c
-            const scalar secondMomentFactor =
-                8.0/3.0 - k3*(20 - 10*k + 2*k*k)/15.0;
-            const scalar volumeFactor = 8*(1 - k3/6.0);
-
-            volume_ = volumeFactor*a*b*c;
-            inertiaPerMass_ = crossSqr*(secondMomentFactor/volumeFactor);
-
-            // Farthest vertex: the corner with its smallest edge cut
-            boundingRadius_ =
-                Foam::sqrt(sqr(a) + sqr(b) + sqr((1 - k)*c));
-            break;
-        }
-    }
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::particleShape::particleShape
-(
-    const shapeType type,
-    const vector& halfAxes,
-    const scalar cut
-)
-:
-    type_(type),
-    halfAxes_(halfAxes),
-    cut_(cut),
-    volume_(0),
-    inertiaPerMass_(Zero),
-    boundingRadius_(0)
-{
-    if (type_ == shapeType::sphere)
-    {
-        halfAxes_.y() = halfAxes_.z() = halfAxes_.x();
-    }
-    check(nullptr);
-    calcProperties();
 }
 
 

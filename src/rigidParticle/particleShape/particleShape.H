@@ -75,6 +75,7 @@ SourceFiles
 #include "tensor.H"
 #include "Enum.H"
 #include "dictionary.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -143,7 +144,11 @@ private:
         void check(const dictionary* dictPtr) const;
 
         //- Volume, inertia and bounding radius from type and half-axes
-        void calcProperties();
+        inline void calcProperties();
+
+        //- The half-axes and cut are in range (check() reports them if
+        //  not)
+        inline bool inRange() const;
 
 
 public:
@@ -151,7 +156,7 @@ public:
     // Constructors
 
         //- Construct from type, half-axes (a b c) and cut depth
-        particleShape
+        inline particleShape
         (
             const shapeType type,
             const vector& halfAxes,
