@@ -227,6 +227,13 @@ bool Foam::reboundSampler::sphereRebound
 }
 
 
+// The trials of a block (their draws, the kernel's call and the tallies)
+// compiled for x86-64-v3 beside the baseline, as the kernel is
+// (NonSphericalRebound.C)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
+ && (__GNUC__ >= 11)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
 void Foam::reboundSampler::sampleBlock
 (
     const label blockI,
