@@ -660,11 +660,12 @@ label locateTouch
         tau = next;
     }
 
-    s = s0;
+    // s has s0's Lw and twoE (a step keeps them): the rest from s0 and the
+    // interpolant
     setOrientation(s, q, invJm, n);
-    s.z += Vn*tau;
-    s.t += tau;
-    s.displacement += tau*V;
+    s.z = s0.z + Vn*tau;
+    s.t = s0.t + tau;
+    s.displacement = s0.displacement + tau*V;
 
     return nSteps;
 }

@@ -83,6 +83,101 @@ public:
     }
 };
 
+
+//- The bins of the angles (alpha2, beta2) of the tallies without atan2 and
+//  asin: alpha2 = atan2(y, x) (y >= 0) is monotonic in the pseudo-angle
+//  p = 1 - x/(|x| + y) in [0, 2], and beta2 = asin(w) in w, so a bin is
+//  found by comparing p (w) with its values at the bins' edges (a grid of
+//  cells gives the first candidate).  Within tieTolerance of an edge the
+//  bin is left to the exact formula of the tally (atan2, asin, division),
+//  so the bins are the same to the bit: beyond it p (w) and the edges'
+//  values (errors of a few 1e-16) cannot be on different sides of the edge
+//  than the exact angle (errors below 1e-15 rad; dp/dalpha2 >= 1/2, and
+//  dw/dbeta2 >= sin(1 deg) next to the poles)
+struct angleBinTables
+{
+    static constexpr Foam::label nBins = 180;
+    static constexpr Foam::label nCells = 4096;
+    static constexpr Foam::scalar tieTolerance = 1e-11;
+
+    //- p and w at the edges 0..nBins
+    Foam::scalar pEdge[nBins + 1], wEdge[nBins + 1];
+    //- The bin of each cell's lower end
+    short pFirst[nCells], wFirst[nCells];
+
+    static Foam::scalar pseudoAngle(const Foam::scalar x, const Foam::scalar y)
+    {
+        return 1 - x/(Foam::mag(x) + y);
+    }
+
+    angleBinTables()
+    {
+        const Foam::scalar d = pi/nBins;
+        for (Foam::label k = 0; k <= nBins; ++k)
+        {
+            pEdge[k] = pseudoAngle(std::cos(k*d), std::sin(k*d));
+            wEdge[k] = std::sin(k*d - 0.5*pi);
+        }
+        pEdge[0] = 0;
+        pEdge[nBins] = 2;
+        wEdge[0] = -1;
+        wEdge[nBins] = 1;
+        Foam::label kp = 0, kw = 0;
+        for (Foam::label c = 0; c < nCells; ++c)
+        {
+            const Foam::scalar p = 2.0*c/nCells;
+            const Foam::scalar w = -1 + 2.0*c/nCells;
+            while (kp < nBins - 1 && p >= pEdge[kp + 1]) ++kp;
+            while (kw < nBins - 1 && w >= wEdge[kw + 1]) ++kw;
+            pFirst[c] = short(kp);
+            wFirst[c] = short(kw);
+        }
+    }
+
+    //- The bin of p (value in [0, 2]) or -1 if next to an edge
+    static Foam::label find
+    (
+        const Foam::scalar v,
+        const Foam::scalar lo,
+        const Foam::scalar* edge,
+        const short* first
+    )
+    {
+        const Foam::scalar u = (v - lo)*(0.5*nCells);
+        if (!(u >= 0 && u < nCells))
+        {
+            return -1;
+        }
+        Foam::label k = first[Foam::label(u)];
+        while (k < nBins - 1 && v >= edge[k + 1]) ++k;
+        if
+        (
+            Foam::mag(v - edge[k]) <= tieTolerance
+         || Foam::mag(v - edge[k + 1]) <= tieTolerance
+        )
+        {
+            return -1;
+        }
+        return k;
+    }
+
+    Foam::label alphaBin(const Foam::scalar x, const Foam::scalar y) const
+    {
+        return find(pseudoAngle(x, y), 0, pEdge, pFirst);
+    }
+
+    Foam::label betaBin(const Foam::scalar w) const
+    {
+        return find(w, -1, wEdge, wFirst);
+    }
+};
+
+const angleBinTables& angleBins()
+{
+    static const angleBinTables tables;
+    return tables;
+}
+
 } // End anonymous namespace
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
@@ -281,6 +376,11 @@ void Foam::reboundSampler::sampleBlock
         bool separated, converged;
         label binV, binv, binu, binAngles;
     };
+    static_assert
+    (
+        angleBinTables::nBins == nAngleBins, "angleBinTables: nAngleBins"
+    );
+    const angleBinTables& bins = angleBins();
     auto makeTally =
         [&](const vector& U, const vector& omega, const reboundResult& r,
             const scalar a)
@@ -302,14 +402,24 @@ void Foam::reboundSampler::sampleBlock
         t.binAngles = -1;
         if (magU > 0)
         {
-            const scalar alpha2 = std::atan2(max(U.y(), 0), U.x());
-            const scalar beta2 = std::asin(min(max(U.z()/magU, -1), 1));
-            const label i = min(label(alpha2/dAngle), nAngleBins - 1);
-            const label j = min
-            (
-                max(label((beta2 + 0.5*pi)/dAngle), label(0)),
-                nAngleBins - 1
-            );
+            const scalar y = max(U.y(), 0);
+            const scalar w = min(max(U.z()/magU, -1), 1);
+            label i = bins.alphaBin(U.x(), y);
+            if (i < 0)
+            {
+                const scalar alpha2 = std::atan2(y, U.x());
+                i = min(label(alpha2/dAngle), nAngleBins - 1);
+            }
+            label j = bins.betaBin(w);
+            if (j < 0)
+            {
+                const scalar beta2 = std::asin(w);
+                j = min
+                (
+                    max(label((beta2 + 0.5*pi)/dAngle), label(0)),
+                    nAngleBins - 1
+                );
+            }
             t.binAngles = i*nAngleBins + j;
         }
         return t;
