@@ -246,30 +246,56 @@ inline void advance
 //  maximum of sum_i y_i/J_i^2 over y_i = L_i^2 >= 0 with the conserved
 //  sum_i y_i = |L|^2 and sum_i y_i/J_i = 2 E_rot, a linear programme whose
 //  optimum is at a vertex (two non-zero y_i); never above |L|/J_min.
+//  With w_i = y_i/|L|^2 a distribution of the a_i = 1/J_i of fixed mean
+//  2 E_rot/|L|^2, the objective is |L|^2 times its second moment, largest
+//  (Bhatia-Davis) for the two-point distribution on the largest and the
+//  smallest a_i: that vertex alone is evaluated (the others, which the
+//  kernel before compared too, are never larger but by round-off; where
+//  round-off makes it infeasible, all three are compared as before).
 //  A margin of 1e-9 covers the round-off of the conserved quantities
 inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
 {
     const scalar L2 = magSqr(Lb);
     const scalar twoE = Lb & cmul(invJm, Lb);
-    scalar best = 0;
-    for (direction i = 0; i < 3; ++i)
+
+    // y_i + y_j = L2, y_i/J_i + y_j/J_j = twoE for the pair (i, j)
+    auto pair = [&](const direction i, const direction j, scalar& value)
     {
-        for (direction j = i + 1; j < 3; ++j)
+        const scalar d = invJm[i] - invJm[j];
+        const scalar yi =
+            mag(d) > SMALL*invJm[i]
+          ? (twoE - invJm[j]*L2)/d
+          : 0.5*L2;
+        const scalar yj = L2 - yi;
+        value = max(yi, 0)*sqr(invJm[i]) + max(yj, 0)*sqr(invJm[j]);
+        return yi >= -1e-9*L2 && yj >= -1e-9*L2;
+    };
+
+    // The largest and the smallest 1/J_i (i < j as the loop below takes
+    // them; the objective is symmetric in the two)
+    direction iMax = 0, iMin = 0;
+    for (direction k = 1; k < 3; ++k)
+    {
+        if (invJm[k] > invJm[iMax]) iMax = k;
+        if (invJm[k] < invJm[iMin]) iMin = k;
+    }
+    scalar best = 0;
+    if
+    (
+        iMax == iMin
+     || !pair(min(iMax, iMin), max(iMax, iMin), best)
+    )
+    {
+        best = 0;
+        for (direction i = 0; i < 3; ++i)
         {
-            // y_i + y_j = L2, y_i/J_i + y_j/J_j = twoE
-            const scalar d = invJm[i] - invJm[j];
-            const scalar yi =
-                mag(d) > SMALL*invJm[i]
-              ? (twoE - invJm[j]*L2)/d
-              : 0.5*L2;
-            const scalar yj = L2 - yi;
-            if (yi >= -1e-9*L2 && yj >= -1e-9*L2)
+            for (direction j = i + 1; j < 3; ++j)
             {
-                best = max
-                (
-                    best,
-                    max(yi, 0)*sqr(invJm[i]) + max(yj, 0)*sqr(invJm[j])
-                );
+                scalar value = 0;
+                if (pair(i, j, value))
+                {
+                    best = max(best, value);
+                }
             }
         }
     }
