@@ -32,22 +32,40 @@ namespace
 
 //- An inline copy of Foam::Random (OpenFOAM v1912) for the trials of a
 //  block: the same generator (Rand48 seeded by the seed), the same
-//  uniform01 (std::uniform_real_distribution) and the same polar
-//  Box-Muller GaussNormal with its cached second value, so the same
-//  draws to the bit, without the library calls of Random per draw
+//  uniform01 and the same polar Box-Muller GaussNormal with its cached
+//  second value, so the same draws to the bit, without the library calls
+//  of Random per draw.  uniform01 is std::uniform_real_distribution's
+//  generate_canonical for Rand48 (range 2^31, so two draws u1, u2) without
+//  its long double: (u1 + 2^31 u2)/2^62, one rounding (the products by
+//  powers of two are exact), 1 mapped to the largest double below it
 class blockRandom
 {
     Foam::Rand48 generator_;
-    std::uniform_real_distribution<Foam::scalar> uniform01_;
     bool hasGaussSample_;
     Foam::scalar gaussSample_;
+
+    static_assert
+    (
+        Foam::Rand48::min() == 0 && Foam::Rand48::max() == 0x7FFFFFFF,
+        "blockRandom: the range of Rand48"
+    );
+
+    Foam::scalar uniform01()
+    {
+        const Foam::scalar u1 = generator_();
+        const Foam::scalar u2 = generator_();
+        const Foam::scalar r = (u1 + u2*2147483648.0)/4611686018427387904.0;
+        return
+            __builtin_expect(r >= 1, 0)
+          ? std::nextafter(Foam::scalar(1), Foam::scalar(0))
+          : r;
+    }
 
 public:
 
     explicit blockRandom(const Foam::label seed)
     :
         generator_(seed),
-        uniform01_(),
         hasGaussSample_(false),
         gaussSample_(0)
     {}
@@ -55,7 +73,7 @@ public:
     template<class Type>
     Type sample01()
     {
-        return uniform01_(generator_);
+        return uniform01();
     }
 
     template<class Type>
@@ -69,8 +87,8 @@ public:
         Foam::scalar rsq, v1, v2;
         do
         {
-            v1 = 2*uniform01_(generator_) - 1;
-            v2 = 2*uniform01_(generator_) - 1;
+            v1 = 2*uniform01() - 1;
+            v2 = 2*uniform01() - 1;
             rsq = Foam::sqr(v1) + Foam::sqr(v2);
         } while (rsq >= 1 || rsq == 0);
 
