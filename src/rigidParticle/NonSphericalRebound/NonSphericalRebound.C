@@ -34,8 +34,8 @@ Foam::NonSphericalRebound::frictionNames
 
 // * * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
 
-// The kernel (rebound, contact, locateTouch and what they inline) is
-// compiled twice by GCC's function multi-versioning on x86-64: for
+// The kernel (rebound for each shape type, with contact inlined into it,
+// locateTouch for each type, and what they inline) is compiled twice by GCC's function multi-versioning on x86-64: for
 // x86-64-v3 (AVX2, FMA: three-operand VEX forms and fused multiply-adds)
 // and for the baseline, the loader choosing the one the processor runs.
 // The fused multiply-adds round once where the baseline rounds twice, so
@@ -1039,8 +1039,7 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-reboundKernelClones
-bool Foam::NonSphericalRebound::contact
+inline bool Foam::NonSphericalRebound::contact
 (
     const vector& r,
     const vector& nb,
