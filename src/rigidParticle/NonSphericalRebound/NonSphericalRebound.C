@@ -252,10 +252,56 @@ inline void advance
 //  smallest a_i: that vertex alone is evaluated (the others, which the
 //  kernel before compared too, are never larger but by round-off; where
 //  round-off makes it infeasible, all three are compared as before).
-//  A margin of 1e-9 covers the round-off of the conserved quantities
-inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
+//  A margin of 1e-9 covers the round-off of the conserved quantities.
+//  The vertex's constants depend on the body only: inertiaVertex, once
+//  per rebound
+struct inertiaVertex
+{
+    //- The largest and the smallest 1/J_i differ (else the three vertices
+    //  are compared)
+    bool extreme;
+    //- Their indices, i < j (the order in which the three are compared)
+    direction i, j;
+    //- 1/J_i, 1/J_j, their difference, its use (not below SMALL 1/J_i),
+    //  their squares and the largest 1/J
+    scalar ai, aj, d;
+    bool useD;
+    scalar ai2, aj2, aMax;
+
+    explicit inertiaVertex(const vector& invJm)
+    {
+        direction iMax = 0, iMin = 0;
+        for (direction k = 1; k < 3; ++k)
+        {
+            if (invJm[k] > invJm[iMax]) iMax = k;
+            if (invJm[k] < invJm[iMin]) iMin = k;
+        }
+        extreme = iMax != iMin;
+        i = min(iMax, iMin);
+        j = max(iMax, iMin);
+        ai = invJm[i];
+        aj = invJm[j];
+        d = ai - aj;
+        useD = mag(d) > SMALL*ai;
+        ai2 = sqr(ai);
+        aj2 = sqr(aj);
+        aMax = cmptMax(invJm);
+    }
+};
+
+inline scalar maxAngularSpeed
+(
+    const vector& Lb,
+    const vector& invJm,
+    const inertiaVertex& iv
+)
 {
     const scalar L2 = magSqr(Lb);
+    if (L2 == 0)
+    {
+        // Not rotating (what the vertices give too)
+        return 0;
+    }
     const scalar twoE = Lb & cmul(invJm, Lb);
 
     // y_i + y_j = L2, y_i/J_i + y_j/J_j = twoE for the pair (i, j)
@@ -271,20 +317,18 @@ inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
         return yi >= -1e-9*L2 && yj >= -1e-9*L2;
     };
 
-    // The largest and the smallest 1/J_i (i < j as the loop below takes
-    // them; the objective is symmetric in the two)
-    direction iMax = 0, iMin = 0;
-    for (direction k = 1; k < 3; ++k)
-    {
-        if (invJm[k] > invJm[iMax]) iMax = k;
-        if (invJm[k] < invJm[iMin]) iMin = k;
-    }
+    // The vertex of the largest and the smallest 1/J_i (the same
+    // arithmetic as pair(iv.i, iv.j) with the constants of the body)
     scalar best = 0;
-    if
-    (
-        iMax == iMin
-     || !pair(min(iMax, iMin), max(iMax, iMin), best)
-    )
+    bool feasible = false;
+    if (iv.extreme)
+    {
+        const scalar yi = iv.useD ? (twoE - iv.aj*L2)/iv.d : 0.5*L2;
+        const scalar yj = L2 - yi;
+        best = max(yi, 0)*iv.ai2 + max(yj, 0)*iv.aj2;
+        feasible = yi >= -1e-9*L2 && yj >= -1e-9*L2;
+    }
+    if (!feasible)
     {
         best = 0;
         for (direction i = 0; i < 3; ++i)
@@ -302,7 +346,7 @@ inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
     return min
     (
         (1 + 1e-9)*Foam::sqrt(best),
-        Foam::sqrt(L2)*cmptMax(invJm)
+        Foam::sqrt(L2)*iv.aMax
     );
 }
 
@@ -327,12 +371,13 @@ struct flightBounds
     (
         const vector& Lb,
         const vector& invJm,
+        const inertiaVertex& iv,
         const scalar Rb,
         const scalar maxStepAngle,
         const scalar sinkJerk
     )
     :
-        omegaMax(maxAngularSpeed(Lb, invJm)),
+        omegaMax(maxAngularSpeed(Lb, invJm, iv)),
         sinkRate(omegaMax*Rb),
         invSinkRate(sinkRate > 0 ? 1/sinkRate : 0),
         dtMax(maxStepAngle/max(omegaMax, VSMALL)),
@@ -1217,7 +1262,8 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
         1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
 
     const scalar invRb = 1/Rb;
-    flightBounds fb(s0.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
+    const inertiaVertex iv(invJm);
+    flightBounds fb(s0.Lb, invJm, iv, Rb, maxStepAngle_, sinkJerk);
 
     // The lowest point after a contact, if it no longer approaches the
     // wall (no new contact there: the test contact() would make first)
@@ -1253,7 +1299,10 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
                 ++result.nContacts;
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
-                fb = flightBounds(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
+                fb = flightBounds
+                (
+                    s.Lb, invJm, iv, Rb, maxStepAngle_, sinkJerk
+                );
                 s.Lw = rotate(s.q, s.Lb);
                 s.twoE = s.Lb & cmul(invJm, s.Lb);
 
