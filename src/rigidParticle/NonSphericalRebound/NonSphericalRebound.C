@@ -35,13 +35,14 @@ Foam::NonSphericalRebound::frictionNames
 // * * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
 
 // The kernel (rebound for each shape type, with contact inlined into it,
-// locateTouch for each type, and what they inline) is compiled twice by GCC's function multi-versioning on x86-64: for
-// x86-64-v3 (AVX2, FMA: three-operand VEX forms and fused multiply-adds)
-// and for the baseline, the loader choosing the one the processor runs.
-// The fused multiply-adds round once where the baseline rounds twice, so
-// the two differ by round-off (the statistics do not: benchmarks/README.md,
-// section Rebound); on one machine the results stay the same for any
-// number of threads.
+// locateTouch for each type, and what they inline) is compiled twice by
+// GCC's function multi-versioning on x86-64: for x86-64-v3 (AVX2, FMA:
+// three-operand VEX forms and fused multiply-adds) and for the baseline,
+// the loader choosing the one the processor runs.  The fused multiply-adds
+// round once where the baseline rounds twice, so the two differ by
+// round-off (the statistics do not: benchmarks/README.md, section
+// Rebound); on one machine the results stay the same for any number of
+// threads.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
  && (__GNUC__ >= 11)
     #define reboundKernelClones \

@@ -117,8 +117,9 @@ Description
     on the type in the support functions).  With GCC >= 11 on x86-64 it
     (rebound with contact inlined into it, and the touch location, with
     everything they call from this file and from Foam::particleShape
-    flattened into them) is compiled twice by function multi-versioning, for x86-64-v3 (AVX2, FMA) and for the baseline, the
-    dynamic loader choosing the clone the processor can run.  The fused
+    flattened into them) is compiled twice by function multi-versioning,
+    for x86-64-v3 (AVX2, FMA) and for the baseline, the dynamic loader
+    choosing the clone the processor can run.  The fused
     multiply-adds of the x86-64-v3 clone round once where the baseline
     rounds twice: the two clones' results differ by round-off (the same
     statistics: benchmarks/README.md, section Rebound), and on one machine

@@ -33,7 +33,9 @@ namespace
 //- An inline copy of Foam::Random (OpenFOAM v1912) for the trials of a
 //  block: the same generator (Rand48 seeded by the seed), the same
 //  uniform01 and the same polar Box-Muller GaussNormal with its cached
-//  second value, so the same draws to the bit, without the library calls
+//  second value, so the same draws (to the bit in the baseline; in
+//  sampleBlock's x86-64-v3 clone the fused multiply-adds of v1^2 + v2^2
+//  and of Marsaglia's sums round once: round-off), without the library calls
 //  of Random per draw.  uniform01 is std::uniform_real_distribution's
 //  generate_canonical for Rand48 (range 2^31, so two draws u1, u2) without
 //  its long double: (u1 + 2^31 u2)/2^62, one rounding (the products by
@@ -341,7 +343,8 @@ bool Foam::reboundSampler::sphereRebound
 
 
 // The trials of a block (their draws, the kernel's call and the tallies)
-// compiled for x86-64-v3 beside the baseline, as the kernel is
+// compiled for x86-64-v3 beside the baseline, as the kernel is (its fused
+// multiply-adds round the draws' arithmetic once: round-off)
 // (NonSphericalRebound.C)
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
  && (__GNUC__ >= 11)

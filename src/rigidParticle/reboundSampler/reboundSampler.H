@@ -62,9 +62,13 @@ Description
     Random streams: the trials of every (angle, shape) are cut into blocks
     of blockSize trials; block b draws from its own Foam::Random seeded by
     Foam::streamSeed of (seed, run, b), run = angle index x number of shapes
-    + shape index.  Blocks are shared out to the worker threads and reduced
-    in block order, so the results depend on the seed and blockSize only,
-    never on the number of threads.
+    + shape index (its draws made by an inline copy of Foam::Random: the
+    same stream, up to the round-off of the x86-64-v3 clone's fused
+    multiply-adds).  Blocks are shared out to the worker threads
+    and reduced in block order, so the results depend on the seed and
+    blockSize only, never on the number of threads.  The tallies' angle
+    bins are found against tables of the bins' edges (atan2 and asin only
+    next to an edge: the same bins as from the angles).
 
 Usage
     \verbatim
