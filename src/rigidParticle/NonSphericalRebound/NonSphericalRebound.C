@@ -34,14 +34,15 @@ Foam::NonSphericalRebound::frictionNames
 
 // * * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
 
-// The kernel (rebound, contact, locateTouch and what they inline) is
-// compiled twice by GCC's function multi-versioning on x86-64: for
-// x86-64-v3 (AVX2, FMA: three-operand VEX forms and fused multiply-adds)
-// and for the baseline, the loader choosing the one the processor runs.
-// The fused multiply-adds round once where the baseline rounds twice, so
-// the two differ by round-off (the statistics do not: benchmarks/README.md,
-// section Rebound); on one machine the results stay the same for any
-// number of threads.
+// The kernel (rebound for each shape type, with contact inlined into it,
+// locateTouch for each type, and what they inline) is compiled twice by
+// GCC's function multi-versioning on x86-64: for x86-64-v3 (AVX2, FMA:
+// three-operand VEX forms and fused multiply-adds) and for the baseline,
+// the loader choosing the one the processor runs.  The fused multiply-adds
+// round once where the baseline rounds twice, so the two differ by
+// round-off (the statistics do not: benchmarks/README.md, section
+// Rebound); on one machine the results stay the same for any number of
+// threads.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
  && (__GNUC__ >= 11)
     #define reboundKernelClones \
@@ -198,12 +199,14 @@ inline void setOrientation
 }
 
 
-//- Advance torque-free flight by dt: the classical fourth-order
+//- Advance torque-free flight by dt from s0 into s (every member of s
+//  set: the two alternate without copies): the classical fourth-order
 //  Runge-Kutta method for Euler's equations and the orientation
 //  q' = 1/2 q (0, Omega), then setOrientation.  Translation at the
 //  constant world velocity V
 inline void advance
 (
+    const flightState& s0,
     flightState& s,
     const scalar dt,
     const vector& invJm,
@@ -211,8 +214,9 @@ inline void advance
     const vector& V
 )
 {
-    const scalar L0[3] = {s.Lb.x(), s.Lb.y(), s.Lb.z()};
-    const scalar q0[4] = {s.q.w(), s.q.v().x(), s.q.v().y(), s.q.v().z()};
+    const scalar L0[3] = {s0.Lb.x(), s0.Lb.y(), s0.Lb.z()};
+    const scalar q0[4] =
+        {s0.q.w(), s0.q.v().x(), s0.q.v().y(), s0.q.v().z()};
     scalar L[3], q[4], kL[3], kq[4], sL[3], sq[4];
 
     const scalar h2 = 0.5*dt;
@@ -228,12 +232,14 @@ inline void advance
     freeRate(L, q, invJm, kL, kq);
     const scalar h6 = dt/6;
     for (int i = 0; i < 4; ++i) { q[i] = q0[i] + h6*(sq[i] + kq[i]); }
+    s.Lw = s0.Lw;
+    s.twoE = s0.twoE;
     setOrientation(s, q, invJm, n);
 
     const scalar Vn = n & V;
-    s.z += Vn*dt;
-    s.t += dt;
-    s.displacement += dt*V;
+    s.z = s0.z + Vn*dt;
+    s.t = s0.t + dt;
+    s.displacement = s0.displacement + dt*V;
 }
 
 
@@ -241,37 +247,107 @@ inline void advance
 //  maximum of sum_i y_i/J_i^2 over y_i = L_i^2 >= 0 with the conserved
 //  sum_i y_i = |L|^2 and sum_i y_i/J_i = 2 E_rot, a linear programme whose
 //  optimum is at a vertex (two non-zero y_i); never above |L|/J_min.
-//  A margin of 1e-9 covers the round-off of the conserved quantities
-inline scalar maxAngularSpeed(const vector& Lb, const vector& invJm)
+//  With w_i = y_i/|L|^2 a distribution of the a_i = 1/J_i of fixed mean
+//  2 E_rot/|L|^2, the objective is |L|^2 times its second moment, largest
+//  (Bhatia-Davis) for the two-point distribution on the largest and the
+//  smallest a_i: that vertex alone is evaluated (the others, which the
+//  kernel before compared too, are never larger but by round-off; where
+//  round-off makes it infeasible, all three are compared as before).
+//  A margin of 1e-9 covers the round-off of the conserved quantities.
+//  The vertex's constants depend on the body only: inertiaVertex, once
+//  per rebound
+struct inertiaVertex
+{
+    //- The largest and the smallest 1/J_i differ (else the three vertices
+    //  are compared)
+    bool extreme;
+    //- Their indices, i < j (the order in which the three are compared)
+    direction i, j;
+    //- 1/J_i, 1/J_j, their difference, its use (not below SMALL 1/J_i),
+    //  their squares and the largest 1/J
+    scalar ai, aj, d;
+    bool useD;
+    scalar ai2, aj2, aMax;
+
+    explicit inertiaVertex(const vector& invJm)
+    {
+        direction iMax = 0, iMin = 0;
+        for (direction k = 1; k < 3; ++k)
+        {
+            if (invJm[k] > invJm[iMax]) iMax = k;
+            if (invJm[k] < invJm[iMin]) iMin = k;
+        }
+        extreme = iMax != iMin;
+        i = min(iMax, iMin);
+        j = max(iMax, iMin);
+        ai = invJm[i];
+        aj = invJm[j];
+        d = ai - aj;
+        useD = mag(d) > SMALL*ai;
+        ai2 = sqr(ai);
+        aj2 = sqr(aj);
+        aMax = cmptMax(invJm);
+    }
+};
+
+inline scalar maxAngularSpeed
+(
+    const vector& Lb,
+    const vector& invJm,
+    const inertiaVertex& iv
+)
 {
     const scalar L2 = magSqr(Lb);
-    const scalar twoE = Lb & cmul(invJm, Lb);
-    scalar best = 0;
-    for (direction i = 0; i < 3; ++i)
+    if (L2 == 0)
     {
-        for (direction j = i + 1; j < 3; ++j)
+        // Not rotating (what the vertices give too)
+        return 0;
+    }
+    const scalar twoE = Lb & cmul(invJm, Lb);
+
+    // y_i + y_j = L2, y_i/J_i + y_j/J_j = twoE for the pair (i, j)
+    auto pair = [&](const direction i, const direction j, scalar& value)
+    {
+        const scalar d = invJm[i] - invJm[j];
+        const scalar yi =
+            mag(d) > SMALL*invJm[i]
+          ? (twoE - invJm[j]*L2)/d
+          : 0.5*L2;
+        const scalar yj = L2 - yi;
+        value = max(yi, 0)*sqr(invJm[i]) + max(yj, 0)*sqr(invJm[j]);
+        return yi >= -1e-9*L2 && yj >= -1e-9*L2;
+    };
+
+    // The vertex of the largest and the smallest 1/J_i (the same
+    // arithmetic as pair(iv.i, iv.j) with the constants of the body)
+    scalar best = 0;
+    bool feasible = false;
+    if (iv.extreme)
+    {
+        const scalar yi = iv.useD ? (twoE - iv.aj*L2)/iv.d : 0.5*L2;
+        const scalar yj = L2 - yi;
+        best = max(yi, 0)*iv.ai2 + max(yj, 0)*iv.aj2;
+        feasible = yi >= -1e-9*L2 && yj >= -1e-9*L2;
+    }
+    if (!feasible)
+    {
+        best = 0;
+        for (direction i = 0; i < 3; ++i)
         {
-            // y_i + y_j = L2, y_i/J_i + y_j/J_j = twoE
-            const scalar d = invJm[i] - invJm[j];
-            const scalar yi =
-                mag(d) > SMALL*invJm[i]
-              ? (twoE - invJm[j]*L2)/d
-              : 0.5*L2;
-            const scalar yj = L2 - yi;
-            if (yi >= -1e-9*L2 && yj >= -1e-9*L2)
+            for (direction j = i + 1; j < 3; ++j)
             {
-                best = max
-                (
-                    best,
-                    max(yi, 0)*sqr(invJm[i]) + max(yj, 0)*sqr(invJm[j])
-                );
+                scalar value = 0;
+                if (pair(i, j, value))
+                {
+                    best = max(best, value);
+                }
             }
         }
     }
     return min
     (
         (1 + 1e-9)*Foam::sqrt(best),
-        Foam::sqrt(L2)*cmptMax(invJm)
+        Foam::sqrt(L2)*iv.aMax
     );
 }
 
@@ -296,12 +372,13 @@ struct flightBounds
     (
         const vector& Lb,
         const vector& invJm,
+        const inertiaVertex& iv,
         const scalar Rb,
         const scalar maxStepAngle,
         const scalar sinkJerk
     )
     :
-        omegaMax(maxAngularSpeed(Lb, invJm)),
+        omegaMax(maxAngularSpeed(Lb, invJm, iv)),
         sinkRate(omegaMax*Rb),
         invSinkRate(sinkRate > 0 ? 1/sinkRate : 0),
         dtMax(maxStepAngle/max(omegaMax, VSMALL)),
@@ -379,11 +456,11 @@ inline bool leftForGood
 //  stays the lowest (e.g. the one that has just touched and leaves), the
 //  Bezier bound is exact: its own curvature enters, not a worst case over
 //  the body (the second-order bound z + Vn t - h(d0 + t d0') - B t^2/2,
-//  B >= Rb |d''|, before: twice as many minimum steps)
+//  B >= Rb |d''|, before: twice as many minimum steps).  Type: the shape's
+template<particleShape::shapeType Type>
 struct taylorGapBound
 {
     const particleShape& shape;
-    const bool sphere;
     const vector d0;
     const vector d1;
     const vector d2;
@@ -400,7 +477,6 @@ struct taylorGapBound
     )
     :
         shape(shape),
-        sphere(shape.type() == particleShape::shapeType::sphere),
         d0(-s.nb),
         d1(d0 ^ cmul(invJm, s.Lb)),
         d2
@@ -416,7 +492,10 @@ struct taylorGapBound
 
     scalar h(const vector& d) const
     {
-        return sphere ? shape.a()*mag(d) : shape.supportDistance(d);
+        return
+            Type == particleShape::shapeType::sphere
+          ? shape.a()*mag(d)
+          : shape.supportDistanceOf<Type>(d);
     }
 
     //- The smallest of the Bernstein coefficients b1, b2, b3 of the bound
@@ -438,9 +517,10 @@ struct taylorGapBound
 //- The longest step (up to dtMax) over which the third-order bound
 //  (taylorGapBound) proves the gap above thr: dtMax, or the best of two
 //  bisections (each candidate proven on its own interval)
+template<class GapBound>
 inline scalar taylorSafeStep
 (
-    const taylorGapBound& g,
+    const GapBound& g,
     const scalar gap,
     const scalar thr,
     const scalar dtMax,
@@ -561,7 +641,9 @@ struct stepInterpolant
 //  Newton on the step length (the gap's rate is the lowest point's normal
 //  velocity), safeguarded by the bracket [lo, hi] with a bisection where
 //  Newton leaves it.  Leaves s at the touch (the interpolant's orientation
-//  set by setOrientation); returns the number of iterations
+//  set by setOrientation); returns the number of iterations.  Type: the
+//  shape's (one clone per type)
+template<particleShape::shapeType Type>
 reboundKernelClones
 label locateTouch
 (
@@ -582,7 +664,7 @@ label locateTouch
     scalar lo = 0, hi = dt;
     scalar tau = dt;
     {
-        const vector x(shape.supportPoint(-s.nb));
+        const vector x(shape.supportPointOf<Type>(-s.nb));
         const scalar f1 = f;
         const scalar r1 = dt*(Vn + (x & (s.nb ^ cmul(invJm, s.Lb))));
         const scalar f0 = s0.z + (x & s0.nb) - target;
@@ -625,7 +707,7 @@ label locateTouch
             norm*q[0], vector(norm*q[1], norm*q[2], norm*q[3])
         );
         const vector nb(invRotate(qn, n));
-        f = s0.z + Vn*tau - shape.supportDistance(-nb) - target;
+        f = s0.z + Vn*tau - shape.supportDistanceOf<Type>(-nb) - target;
         if (mag(f) <= 0.25*eps || (hi - lo) <= SMALL*dt)
         {
             break;
@@ -640,7 +722,7 @@ label locateTouch
         }
 
         const vector Omega(cmul(invJm, invRotate(qn, s0.Lw)));
-        const vector x(shape.supportPoint(-nb));
+        const vector x(shape.supportPointOf<Type>(-nb));
         const scalar rate = Vn + (x & (nb ^ Omega));
         scalar next = (rate < 0) ? tau - f/rate : -1;
         if (!(next > lo && next < hi))
@@ -650,11 +732,12 @@ label locateTouch
         tau = next;
     }
 
-    s = s0;
+    // s has s0's Lw and twoE (a step keeps them): the rest from s0 and the
+    // interpolant
     setOrientation(s, q, invJm, n);
-    s.z += Vn*tau;
-    s.t += tau;
-    s.displacement += tau*V;
+    s.z = s0.z + Vn*tau;
+    s.t = s0.t + tau;
+    s.displacement = s0.displacement + tau*V;
 
     return nSteps;
 }
@@ -1002,8 +1085,7 @@ Foam::NonSphericalRebound::NonSphericalRebound(const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-reboundKernelClones
-bool Foam::NonSphericalRebound::contact
+inline bool Foam::NonSphericalRebound::contact
 (
     const vector& r,
     const vector& nb,
@@ -1117,8 +1199,9 @@ inline Foam::scalar Foam::NonSphericalRebound::flightStep
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+template<Foam::particleShape::shapeType Type>
 reboundKernelClones
-Foam::reboundResult Foam::NonSphericalRebound::rebound
+Foam::reboundResult Foam::NonSphericalRebound::reboundOf
 (
     const particleShape& shape,
     const scalar rho,
@@ -1137,20 +1220,28 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
     const scalar mass = shape.mass(rho);
     const scalar eps = contactTolerance_*Rb;
 
-    flightState s;
+    // The state now (*cur) and after the next step (*next), swapped after
+    // each step (no copy of the state per step)
+    flightState states[2];
+    flightState* cur = &states[0];
+    flightState* next = &states[1];
+    {
+    flightState& s = *cur;
     s.q = orientation.normalized();
     s.nb = invRotate(s.q, n);
     s.Lb = cmul(Jm, invRotate(s.q, omega));
     s.Lw = rotate(s.q, s.Lb);
     s.twoE = s.Lb & cmul(invJm, s.Lb);
-    s.z = shape.supportDistance(-s.nb);
+    s.z = shape.supportDistanceOf<Type>(-s.nb);
     s.t = 0;
     s.displacement = Zero;
+    }
+    const flightState& s0 = *cur;
 
     vector V(U);
 
     result.kineticEnergyBefore =
-        mass*specificKineticEnergy(V, s.Lb, invJm);
+        mass*specificKineticEnergy(V, s0.Lb, invJm);
 
     // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
     // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
@@ -1172,7 +1263,8 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
         1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
 
     const scalar invRb = 1/Rb;
-    flightBounds fb(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
+    const inertiaVertex iv(invJm);
+    flightBounds fb(s0.Lb, invJm, iv, Rb, maxStepAngle_, sinkJerk);
 
     // The lowest point after a contact, if it no longer approaches the
     // wall (no new contact there: the test contact() would make first)
@@ -1180,10 +1272,12 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
     // The height of the lowest point over the wall, kept with the state
     // (unchanged by a contact; that of a step's end unless a touch moved it)
-    scalar gap = s.z - shape.supportDistance(-s.nb);
+    scalar gap = s0.z - shape.supportDistanceOf<Type>(-s0.nb);
 
     for (;;)
     {
+        flightState& s = *cur;
+
         // Touching: a contact if the lowest point approaches the wall
         if (gap <= eps && !leaving)
         {
@@ -1191,7 +1285,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             const vector Vb0(Vb);
             label nIter = 0;
             bool contactConverged = true;
-            const vector r(shape.contactPoint(s.nb));
+            const vector r(shape.supportPointOf<Type>(-s.nb));
             if
             (
                 contact
@@ -1206,7 +1300,10 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
                 ++result.nContacts;
                 result.converged = result.converged && contactConverged;
                 result.maxIterations = max(result.maxIterations, nIter);
-                fb = flightBounds(s.Lb, invJm, Rb, maxStepAngle_, sinkJerk);
+                fb = flightBounds
+                (
+                    s.Lb, invJm, iv, Rb, maxStepAngle_, sinkJerk
+                );
                 s.Lw = rotate(s.q, s.Lb);
                 s.twoE = s.Lb & cmul(invJm, s.Lb);
 
@@ -1230,7 +1327,7 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
 
         // The lower bound of the gap over the longest step
         const scalar dtMax = fb.dtMax;
-        const taylorGapBound g(shape, s, gap, Vn, invJm, fb.E);
+        const taylorGapBound<Type> g(shape, s, gap, Vn, invJm, fb.E);
         scalar gMax = 0;
         const scalar mMax = g.margin(dtMax, gMax);
         if (Vn > 0 && gap >= 0 && mMax > 0)
@@ -1274,31 +1371,72 @@ Foam::reboundResult Foam::NonSphericalRebound::rebound
             // step beyond it unproven, as a minimum step from anywhere
             dt = max(dt, min(safe + dtMin, dtCap));
         }
-        const flightState s0(s);
-        advance(s, dt, invJm, n, V);
+        flightState& s1 = *next;
+        advance(s, s1, dt, invJm, n, V);
 
-        gap = s.z - shape.supportDistance(-s.nb);
+        gap = s1.z - shape.supportDistanceOf<Type>(-s1.nb);
         if (gap < floor - eps)
         {
             const scalar target = floor - 0.75*eps;
-            result.nRootSteps += locateTouch
+            result.nRootSteps += locateTouch<Type>
             (
-                shape, s0, dt, gap - target, target, eps, Vn, invJm, n,
-                V, s
+                shape, s, dt, gap - target, target, eps, Vn, invJm, n,
+                V, s1
             );
-            gap = s.z - shape.supportDistance(-s.nb);
+            gap = s1.z - shape.supportDistanceOf<Type>(-s1.nb);
         }
+        std::swap(cur, next);
     }
 
+    const flightState& sEnd = *cur;
     U = V;
-    omega = rotate(s.q, cmul(invJm, s.Lb));
-    orientation = s.q.normalized();
+    omega = rotate(sEnd.q, cmul(invJm, sEnd.Lb));
+    orientation = sEnd.q.normalized();
 
-    result.kineticEnergyAfter = mass*specificKineticEnergy(V, s.Lb, invJm);
-    result.duration = s.t;
-    result.displacement = s.displacement;
+    result.kineticEnergyAfter =
+        mass*specificKineticEnergy(V, sEnd.Lb, invJm);
+    result.duration = sEnd.t;
+    result.displacement = sEnd.displacement;
 
     return result;
+}
+
+
+Foam::reboundResult Foam::NonSphericalRebound::rebound
+(
+    const particleShape& shape,
+    const scalar rho,
+    vector& U,
+    vector& omega,
+    quaternion& orientation,
+    const vector& wallNormal
+) const
+{
+    typedef particleShape::shapeType shapeType;
+    switch (shape.type())
+    {
+        case shapeType::sphere:
+            return reboundOf<shapeType::sphere>
+            (
+                shape, rho, U, omega, orientation, wallNormal
+            );
+        case shapeType::ellipsoid:
+            return reboundOf<shapeType::ellipsoid>
+            (
+                shape, rho, U, omega, orientation, wallNormal
+            );
+        case shapeType::prism:
+            return reboundOf<shapeType::prism>
+            (
+                shape, rho, U, omega, orientation, wallNormal
+            );
+        case shapeType::cutPrism:
+            break;
+    }
+    return reboundOf<shapeType::cutPrism>
+    (
+        shape, rho, U, omega, orientation, wallNormal
+    );
 }
 
 

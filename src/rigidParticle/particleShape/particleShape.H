@@ -75,6 +75,7 @@ SourceFiles
 #include "tensor.H"
 #include "Enum.H"
 #include "dictionary.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -143,7 +144,11 @@ private:
         void check(const dictionary* dictPtr) const;
 
         //- Volume, inertia and bounding radius from type and half-axes
-        void calcProperties();
+        inline void calcProperties();
+
+        //- The half-axes and cut are in range (check() reports them if
+        //  not)
+        inline bool inRange() const;
 
 
 public:
@@ -151,7 +156,7 @@ public:
     // Constructors
 
         //- Construct from type, half-axes (a b c) and cut depth
-        particleShape
+        inline particleShape
         (
             const shapeType type,
             const vector& halfAxes,
@@ -228,9 +233,19 @@ public:
             //  by the body
             inline scalar supportDistance(const vector& d) const;
 
+            //- supportDistance for a shape known to be of type Type (the
+            //  same arithmetic without the dispatch on the type: the
+            //  rebound kernel is compiled once per type)
+            template<shapeType Type>
+            inline scalar supportDistanceOf(const vector& d) const;
+
             //- Support point: the body's farthest point in the unit
             //  direction d (centre of the edge/face where not unique)
             inline vector supportPoint(const vector& d) const;
+
+            //- supportPoint for a shape known to be of type Type
+            template<shapeType Type>
+            inline vector supportPointOf(const vector& d) const;
 
             //- Contact point with a flat wall of unit normal n (from the
             //  wall into the gas): the lowest point, supportPoint(-n)

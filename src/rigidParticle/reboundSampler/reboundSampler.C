@@ -24,6 +24,182 @@ License
 
 using Foam::constant::mathematical::pi;
 
+
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- An inline copy of Foam::Random (OpenFOAM v1912) for the trials of a
+//  block: the same generator (Rand48 seeded by the seed), the same
+//  uniform01 and the same polar Box-Muller GaussNormal with its cached
+//  second value, so the same draws (to the bit in the baseline; in
+//  sampleBlock's x86-64-v3 clone the fused multiply-adds of v1^2 + v2^2
+//  and of Marsaglia's sums round once: round-off), without the library calls
+//  of Random per draw.  uniform01 is std::uniform_real_distribution's
+//  generate_canonical for Rand48 (range 2^31, so two draws u1, u2) without
+//  its long double: (u1 + 2^31 u2)/2^62, one rounding (the products by
+//  powers of two are exact), 1 mapped to the largest double below it
+class blockRandom
+{
+    Foam::Rand48 generator_;
+    bool hasGaussSample_;
+    Foam::scalar gaussSample_;
+
+    static_assert
+    (
+        Foam::Rand48::min() == 0 && Foam::Rand48::max() == 0x7FFFFFFF,
+        "blockRandom: the range of Rand48"
+    );
+
+    Foam::scalar uniform01()
+    {
+        const Foam::scalar u1 = generator_();
+        const Foam::scalar u2 = generator_();
+        const Foam::scalar r = (u1 + u2*2147483648.0)/4611686018427387904.0;
+        return
+            __builtin_expect(r >= 1, 0)
+          ? std::nextafter(Foam::scalar(1), Foam::scalar(0))
+          : r;
+    }
+
+public:
+
+    explicit blockRandom(const Foam::label seed)
+    :
+        generator_(seed),
+        hasGaussSample_(false),
+        gaussSample_(0)
+    {}
+
+    template<class Type>
+    Type sample01()
+    {
+        return uniform01();
+    }
+
+    template<class Type>
+    Type GaussNormal()
+    {
+        if (hasGaussSample_)
+        {
+            hasGaussSample_ = false;
+            return gaussSample_;
+        }
+        Foam::scalar rsq, v1, v2;
+        do
+        {
+            v1 = 2*uniform01() - 1;
+            v2 = 2*uniform01() - 1;
+            rsq = Foam::sqr(v1) + Foam::sqr(v2);
+        } while (rsq >= 1 || rsq == 0);
+
+        const Foam::scalar fac = Foam::sqrt(-2*Foam::log(rsq)/rsq);
+
+        gaussSample_ = v1*fac;
+        hasGaussSample_ = true;
+
+        return v2*fac;
+    }
+};
+
+
+//- The bins of the angles (alpha2, beta2) of the tallies without atan2 and
+//  asin: alpha2 = atan2(y, x) (y >= 0) is monotonic in the pseudo-angle
+//  p = 1 - x/(|x| + y) in [0, 2], and beta2 = asin(w) in w, so a bin is
+//  found by comparing p (w) with its values at the bins' edges (a grid of
+//  cells gives the first candidate).  Within tieTolerance of an edge the
+//  bin is left to the exact formula of the tally (atan2, asin, division),
+//  so the bins are the same to the bit: beyond it p (w) and the edges'
+//  values (errors of a few 1e-16) cannot be on different sides of the edge
+//  than the exact angle (errors below 1e-15 rad; dp/dalpha2 >= 1/2, and
+//  dw/dbeta2 >= sin(1 deg) next to the poles)
+struct angleBinTables
+{
+    static constexpr Foam::label nBins = 180;
+    static constexpr Foam::label nCells = 4096;
+    static constexpr Foam::scalar tieTolerance = 1e-11;
+
+    //- p and w at the edges 0..nBins
+    Foam::scalar pEdge[nBins + 1], wEdge[nBins + 1];
+    //- The bin of each cell's lower end
+    short pFirst[nCells], wFirst[nCells];
+
+    static Foam::scalar pseudoAngle(const Foam::scalar x, const Foam::scalar y)
+    {
+        return 1 - x/(Foam::mag(x) + y);
+    }
+
+    angleBinTables()
+    {
+        const Foam::scalar d = pi/nBins;
+        for (Foam::label k = 0; k <= nBins; ++k)
+        {
+            pEdge[k] = pseudoAngle(std::cos(k*d), std::sin(k*d));
+            wEdge[k] = std::sin(k*d - 0.5*pi);
+        }
+        pEdge[0] = 0;
+        pEdge[nBins] = 2;
+        wEdge[0] = -1;
+        wEdge[nBins] = 1;
+        Foam::label kp = 0, kw = 0;
+        for (Foam::label c = 0; c < nCells; ++c)
+        {
+            const Foam::scalar p = 2.0*c/nCells;
+            const Foam::scalar w = -1 + 2.0*c/nCells;
+            while (kp < nBins - 1 && p >= pEdge[kp + 1]) ++kp;
+            while (kw < nBins - 1 && w >= wEdge[kw + 1]) ++kw;
+            pFirst[c] = short(kp);
+            wFirst[c] = short(kw);
+        }
+    }
+
+    //- The bin of p (value in [0, 2]) or -1 if next to an edge
+    static Foam::label find
+    (
+        const Foam::scalar v,
+        const Foam::scalar lo,
+        const Foam::scalar* edge,
+        const short* first
+    )
+    {
+        const Foam::scalar u = (v - lo)*(0.5*nCells);
+        if (!(u >= 0 && u < nCells))
+        {
+            return -1;
+        }
+        Foam::label k = first[Foam::label(u)];
+        while (k < nBins - 1 && v >= edge[k + 1]) ++k;
+        if
+        (
+            Foam::mag(v - edge[k]) <= tieTolerance
+         || Foam::mag(v - edge[k + 1]) <= tieTolerance
+        )
+        {
+            return -1;
+        }
+        return k;
+    }
+
+    Foam::label alphaBin(const Foam::scalar x, const Foam::scalar y) const
+    {
+        return find(pseudoAngle(x, y), 0, pEdge, pFirst);
+    }
+
+    Foam::label betaBin(const Foam::scalar w) const
+    {
+        return find(w, -1, wEdge, wFirst);
+    }
+};
+
+const angleBinTables& angleBins()
+{
+    static const angleBinTables tables;
+    return tables;
+}
+
+} // End anonymous namespace
+
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
 constexpr Foam::label Foam::reboundSampler::nAngleBins;
@@ -166,6 +342,14 @@ bool Foam::reboundSampler::sphereRebound
 }
 
 
+// The trials of a block (their draws, the kernel's call and the tallies)
+// compiled for x86-64-v3 beside the baseline, as the kernel is (its fused
+// multiply-adds round the draws' arithmetic once: round-off)
+// (NonSphericalRebound.C)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) \
+ && (__GNUC__ >= 11)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
 void Foam::reboundSampler::sampleBlock
 (
     const label blockI,
@@ -179,7 +363,8 @@ void Foam::reboundSampler::sampleBlock
     const particleShape::shapeType type = shapes_[runI % nShapes()];
     const label nHere = min(blockSize_, nTrials_ - inRunI*blockSize_);
 
-    Random rnd(streamSeed(seed_, runI, inRunI));
+    // The draws of Random(streamSeed(...)), by its inline copy
+    blockRandom rnd(streamSeed(seed_, runI, inRunI));
 
     const scalar alpha = alpha1_[angleI]*pi/180;
     const vector U0(speed_*Foam::cos(alpha), -speed_*Foam::sin(alpha), 0);
@@ -198,7 +383,7 @@ void Foam::reboundSampler::sampleBlock
     scalar sphereA = 0;
     if (sphere)
     {
-        const particleShape shape(population_.sample(type, rnd));
+        const particleShape shape(population_.sampleOf(type, rnd));
         sphereA = shape.a();
         sphereClosed = sphereRebound(shape, sphereU, sphereOmega, sphereResult);
     }
@@ -212,6 +397,11 @@ void Foam::reboundSampler::sampleBlock
         bool separated, converged;
         label binV, binv, binu, binAngles;
     };
+    static_assert
+    (
+        angleBinTables::nBins == nAngleBins, "angleBinTables: nAngleBins"
+    );
+    const angleBinTables& bins = angleBins();
     auto makeTally =
         [&](const vector& U, const vector& omega, const reboundResult& r,
             const scalar a)
@@ -233,14 +423,24 @@ void Foam::reboundSampler::sampleBlock
         t.binAngles = -1;
         if (magU > 0)
         {
-            const scalar alpha2 = std::atan2(max(U.y(), 0), U.x());
-            const scalar beta2 = std::asin(min(max(U.z()/magU, -1), 1));
-            const label i = min(label(alpha2/dAngle), nAngleBins - 1);
-            const label j = min
-            (
-                max(label((beta2 + 0.5*pi)/dAngle), label(0)),
-                nAngleBins - 1
-            );
+            const scalar y = max(U.y(), 0);
+            const scalar w = min(max(U.z()/magU, -1), 1);
+            label i = bins.alphaBin(U.x(), y);
+            if (i < 0)
+            {
+                const scalar alpha2 = std::atan2(y, U.x());
+                i = min(label(alpha2/dAngle), nAngleBins - 1);
+            }
+            label j = bins.betaBin(w);
+            if (j < 0)
+            {
+                const scalar beta2 = std::asin(w);
+                j = min
+                (
+                    max(label((beta2 + 0.5*pi)/dAngle), label(0)),
+                    nAngleBins - 1
+                );
+            }
             t.binAngles = i*nAngleBins + j;
         }
         return t;
@@ -281,8 +481,8 @@ void Foam::reboundSampler::sampleBlock
 
     for (label trial = 0; trial < nHere; ++trial)
     {
-        const particleShape shape(population_.sample(type, rnd));
-        quaternion q(uniformRandomOrientationMarsaglia(rnd));
+        const particleShape shape(population_.sampleOf(type, rnd));
+        quaternion q(uniformRandomOrientationMarsagliaOf(rnd));
         vector U(U0);
         vector omega(omega_);
         const reboundResult r(model_.rebound(shape, rho_, U, omega, q, n));
