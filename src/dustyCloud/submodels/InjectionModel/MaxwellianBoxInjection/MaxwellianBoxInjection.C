@@ -10,9 +10,9 @@ License
     License v3 or later, like the OpenFOAM it builds on.
 \*---------------------------------------------------------------------------*/
 
-#include "serialCellIndex.H"
 #include "MaxwellianBoxInjection.H"
 #include "checkedRead.H"
+#include "serialCellIndex.H"
 #include "particleShape.H"
 #include "mathematicalConstants.H"
 
