@@ -396,14 +396,37 @@ struct flightBounds
 //    gap(tau) >= z + Vn tau - Rb sin(min(phi0 + omegaMax tau, pi/2)).
 //  Its minimum over tau >= 0 is at tau = 0 when Vn >= omegaMax Rb
 //  cos(phi0), otherwise where cos(phi0 + omegaMax tau) = Vn/(omegaMax Rb)
-//  (z the height of the centre, gap that of the lowest point)
+//  (z the height of the centre, gap that of the lowest point).
+//  Sharper where the shape bounds |x_s|^2 - sigma^2 by k^2 (Rb^2 - sigma^2),
+//  k < 1: sigma grows at most at k omegaMax sqrt(Rb^2 - sigma^2), so omegaMax
+//  is replaced by k omegaMax (separationRate; k = 1 for the prisms, whose
+//  farthest vertices lie at Rb: no such k).  The ellipsoid (a >= b >= c, Rb = a): its support
+//  point is x_s = A d/sigma, A = diag(a^2, b^2, c^2), sigma^2 = d.A d = m,
+//  and d.A^2 d <= (a^2 + c^2) m - a^2 c^2 (each eigenvalue of A in
+//  [c^2, a^2]), so |x_s|^2 - sigma^2 <= (a^2 - m)(m - c^2)/m
+//  <= (a^2 - sigma^2)(1 - c^2/a^2): k = sqrt(1 - c^2/a^2)
+struct separationRate
+{
+    //- k omegaMax, k sinkRate and the reciprocal of the latter (0 where it
+    //  vanishes)
+    scalar omega, sinkRate, invSinkRate;
+
+    separationRate(const flightBounds& fb, const scalar k, const scalar invK)
+    :
+        omega(k*fb.omegaMax),
+        sinkRate(k*fb.sinkRate),
+        invSinkRate(invK*fb.invSinkRate)
+    {}
+};
+
+
 inline bool leftForGood
 (
     const scalar z,
     const scalar gap,
     const scalar Vn,
     const vector& V,
-    const flightBounds& fb,
+    const separationRate& fb,
     const scalar Rb,
     const scalar invRb
 )
@@ -440,7 +463,7 @@ inline bool leftForGood
     const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
     const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        (z - Rb*sinPhiMin)*fb.omegaMax + Vn*(y*(1 + y*y/6)) >= 0;
+        (z - Rb*sinPhiMin)*fb.omega + Vn*(y*(1 + y*y/6)) >= 0;
 }
 
 
@@ -1263,6 +1286,14 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
         1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
 
     const scalar invRb = 1/Rb;
+    // The separation test's factor k of the sink rate (separationRate)
+    scalar sepK = 1, invSepK = 1;
+    if (Type == particleShape::shapeType::ellipsoid)
+    {
+        const scalar ca = shape.c()*invRb;
+        sepK = Foam::sqrt(max(1 - sqr(ca), 0));
+        invSepK = sepK > 0 ? 1/sepK : 0;
+    }
     const inertiaVertex iv(invJm);
     flightBounds fb(s0.Lb, invJm, iv, Rb, maxStepAngle_, sinkJerk);
 
@@ -1319,7 +1350,8 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
         leaving = false;
         const scalar Vn = n & V;
 
-        if (Vn > 0 && leftForGood(s.z, gap, Vn, V, fb, Rb, invRb))
+        const separationRate sr(fb, sepK, invSepK);
+        if (Vn > 0 && leftForGood(s.z, gap, Vn, V, sr, Rb, invRb))
         {
             result.separated = true;
             break;
@@ -1336,7 +1368,7 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
             // positive at both ends), and none after it by the bound of
             // leftForGood from the lowest point's largest possible sink at
             // dtMax: separated for good now
-            if (leftForGood(s.z + Vn*dtMax, gMax, Vn, V, fb, Rb, invRb))
+            if (leftForGood(s.z + Vn*dtMax, gMax, Vn, V, sr, Rb, invRb))
             {
                 result.separated = true;
                 break;
