@@ -116,7 +116,7 @@ public:
 //  dw/dbeta2 >= sin(1 deg) next to the poles)
 struct angleBinTables
 {
-    static constexpr Foam::label nBins = 180;
+    static constexpr Foam::label nBins = Foam::reboundSampler::nAngleBins;
     static constexpr Foam::label nCells = 4096;
     static constexpr Foam::scalar tieTolerance = 1e-11;
 
@@ -397,10 +397,6 @@ void Foam::reboundSampler::sampleBlock
         bool separated, converged;
         label binV, binv, binu, binAngles;
     };
-    static_assert
-    (
-        angleBinTables::nBins == nAngleBins, "angleBinTables: nAngleBins"
-    );
     const angleBinTables& bins = angleBins();
     auto makeTally =
         [&](const vector& U, const vector& omega, const reboundResult& r,
