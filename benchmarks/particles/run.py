@@ -6,7 +6,8 @@ the same block of spheres (1 and 10 um) in the free stream ahead of the bow shoc
 
 (a) run time against error: CPU and wall time of runs with N parcels at step
     dt against the L2 distance (over theta <= 90 deg) of their Delta E/E(theta)
-    from each solver's own reference run with 16x the largest N and dt/4;
+    from each solver's own reference run with 16x the largest N and dt/4, the
+    bins weighted by the reference's impacts (``--weighting bins``: alike);
 (b) cost per parcel-step at the same deltaT and maxCo with the full force set;
 (c) time to locate the injected parcels, 1e4-1e6 parcels;
 (d) maximum resident memory per parcel at 1e6 parcels (minus an empty cloud).
@@ -347,9 +348,12 @@ class Bench:
         return P.read_wall_statistics(case)
 
 
-def l2(a: P.WallBins, ref: P.WallBins) -> float:
-    """The project's relative L2 of Delta E/E over theta <= 90 deg (bins hit in both)."""
-    return P.l2_difference(a, ref, theta_max=90.0)
+def l2(a: P.WallBins, ref: P.WallBins, weighting: str = "impacts") -> float:
+    """The project's relative L2 of Delta E/E over theta <= 90 deg (bins hit in
+    both), the bins weighted by the reference's impacts (``impacts``) or alike
+    (``bins``: a grazing bin near 90 deg with one or two parcels of the run
+    then counts as much as a bin of hundreds, and its scatter dominates)."""
+    return P.l2_difference(a, ref, theta_max=90.0, weighting=weighting)
 
 
 SOLVERS = ("stock", "dusty-comparable", "dusty-full")
@@ -362,9 +366,10 @@ def startup_cpu(b: Bench, s: str, d: float, dt: float) -> float:
 
 def part_a(
     b: Bench, ladder: list[int], dts: list[float], end: float, seeds: int,
-    sizes: tuple[float, ...] = (10e-6, 1e-6),
+    sizes: tuple[float, ...] = (10e-6, 1e-6), weighting: str = "impacts",
 ) -> dict[str, object]:
-    """Each solver against its own reference (16 x max N, min dt / 4)."""
+    """Each solver against its own reference (16 x max N, min dt / 4); a row's
+    ``l2`` is weighted by ``weighting``, ``l2_bins`` and ``l2_impacts`` are both."""
     out: dict[str, object] = {}
     for d in sizes:
         for s in SOLVERS:
@@ -380,9 +385,11 @@ def part_a(
                         rb = b.bins(r)
                         rows.append(dict(n=n, dt=dt, seed=seed, cpu_s=r.cpu_s, loop_cpu_s=r.cpu_s - t0,
                                          wall_s=r.wall_s, impacts=int(rb.parcels.sum()),
-                                         l2=l2(rb, ref_bins)))
+                                         l2=l2(rb, ref_bins, weighting),
+                                         l2_bins=l2(rb, ref_bins, "bins"),
+                                         l2_impacts=l2(rb, ref_bins, "impacts")))
             out[f"{s}/{d * 1e6:g}"] = dict(
-                startup_cpu_s=t0,
+                startup_cpu_s=t0, weighting=weighting,
                 ref=dict(n=ref.n, dt=ref.dt, cpu_s=ref.cpu_s, impacts=int(ref_bins.parcels.sum())),
                 ref_theta=ref_bins.theta_deg.tolist(), ref_dE=ref_bins.mean_dE_over_E.tolist(),
                 ref_se=ref_bins.stderr_dE_over_E.tolist(), ref_parcels=ref_bins.parcels.tolist(),
@@ -473,7 +480,8 @@ def print_tables(res: dict[str, dict[str, object]]) -> None:
         for s, rows in res["conv"].items():
             print(f"| {s} | " + " | ".join(f"{r['impacts']} ({r['mean_dE_over_E']:.2e})" for r in rows) + " |")  # type: ignore[attr-defined, index]
     if "a" in res:
-        print("\n(a) run time against error (L2 of dE/E(theta) vs own reference)")
+        weighting = next(iter(res["a"].values())).get("weighting", "bins")  # type: ignore[union-attr]
+        print(f"\n(a) run time against error (L2 of dE/E(theta) vs own reference, bins weighted: {weighting})")
         print("| solver | d [um] | N | dt [s] | seeds | CPU [s] | loop CPU [s] | impacts | L2 mean | L2 max |")
         print("|---|---|---|---|---|---|---|---|---|---|")
         for key, v in res["a"].items():
@@ -630,6 +638,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gas", type=Path, help="a converged gas case to use (default: ensure_gas_case('coarse'))")
     ap.add_argument("--target", type=float, default=0.02,
                     help="(a) the L2 error whose CPU time is compared (default 0.02)")
+    ap.add_argument("--weighting", choices=("impacts", "bins"), default="impacts",
+                    help="(a) the L2's bins weighted by the reference's impacts (default) or alike")
     ap.add_argument("--sizes", default="10,1", help="(a) particle diameters in um, comma list (default 10,1)")
     ap.add_argument("--ladder", help="(a) parcel numbers N, comma list (default 25,...,800 --full; 100,400 --quick)")
     args = ap.parse_args(argv)
@@ -659,7 +669,7 @@ def main(argv: list[str] | None = None) -> int:
                   [25, 50, 100, 200, 400, 800] if full else [100, 400])
         res["a"] = part_a(
             b, ladder, [1e-6, 2.5e-7] if full else [1e-6], end, 3 if full else 1,
-            tuple(float(x) / 1e6 for x in args.sizes.split(",")),
+            tuple(float(x) / 1e6 for x in args.sizes.split(",")), args.weighting,
         )
         for key, v in res["a"].items():
             v["target"] = args.target  # type: ignore[index]

@@ -432,14 +432,24 @@ def energy_loss_per_incoming(case: Path, patch: str = "cylinder") -> tuple[NDArr
     return np.degrees(0.5 * (theta0 + theta1)), ratio
 
 
-def l2_difference(a: WallBins, b: WallBins, theta_max: float = 90.0) -> float:
-    """Relative L2 distance of Delta E/E(theta) over the impacted bins up to theta_max."""
+def l2_difference(a: WallBins, b: WallBins, theta_max: float = 90.0, weighting: str = "bins") -> float:
+    """Relative L2 distance of Delta E/E(theta) of ``a`` from ``b`` over the bins
+    up to theta_max impacted in both.
+
+    ``weighting``: ``bins``, every bin alike; ``impacts``, each bin by the
+    impacts of ``b`` (the reference) in it, i.e. the L2 over the impacts'
+    distribution in theta -- a grazing bin holding one parcel of ``a`` then
+    counts by its share of the impacts, not as much as a bin of hundreds.
+    """
+    if weighting not in ("bins", "impacts"):
+        raise ValueError(f"weighting '{weighting}': expected bins or impacts")
     mask = (a.theta_deg <= theta_max) & (a.parcels > 0) & (b.parcels > 0)
     if not mask.any():
         return math.inf
     da = a.mean_dE_over_E[mask]
     db = b.mean_dE_over_E[mask]
-    return float(np.sqrt(np.sum((da - db) ** 2) / np.sum(db**2)))
+    w = b.parcels[mask] if weighting == "impacts" else np.ones_like(db)
+    return float(np.sqrt(np.sum(w * (da - db) ** 2) / np.sum(w * db**2)))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -78,6 +78,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "particleShape.H"
 #include "cellPlanes.H"
+#include "exponentialFactors.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
