@@ -42,10 +42,6 @@ def test_prepared_rates_equal_direct_formulas(tmp_path: Path) -> None:
                  "lift_magnus", "lift_none", "torque_dennis", "torque_none"):
         assert res[name]["n"] > 10000, name
         assert res[name]["maxRelDiff"] <= ROUND_OFF, (name, res[name])
-    # the correlations' inline exponential: within 2 ulp of std::exp (itself
-    # within an ulp of the exact value), equal to it beyond its range
-    assert res["exp_fastMath"]["n"] > 1_000_000
-    assert res["exp_fastMath"]["maxRelDiff"] <= 2 * 2.0**-52, res["exp_fastMath"]
     # the models without a prepared form of their own use the direct one
     for name in ("drag_stokes", "drag_schillerNaumann", "lift_none", "torque_none"):
         assert res[name]["maxRelDiff"] == 0, (name, res[name])

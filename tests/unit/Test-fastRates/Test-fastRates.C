@@ -23,9 +23,7 @@ Description
     - every lift model: preparedAcceleration against force/m at random
       inputs and on a grid of the spin ratio (across 2 gamma = 0.45) and Re;
     - every torque model: preparedRelaxationRate against relaxationRate on
-      Re_pw 1e-3..1e5 (across Table 1's rows) and at random inputs;
-    - the correlations' inline exponential fastMath::exp against std::exp
-      over -740..709 (step 1e-3; 709 the largest without overflow) and at random points of |x| < 1.
+      Re_pw 1e-3..1e5 (across Table 1's rows) and at random inputs.
 
     Writes JSON to stdout: per model the largest relative difference, where
     it is, and the number of points; the exit code is 1 if any exceeds
@@ -44,7 +42,6 @@ Description
 #include "dragModel.H"
 #include "liftModel.H"
 #include "torqueModel.H"
-#include "fastMath.H"
 
 #include <fstream>
 #include <iomanip>
@@ -356,30 +353,6 @@ int main(int argc, char *argv[])
             );
         }
         write(first, "torque_" + t, w);
-        largest = max(largest, w.err);
-    }
-
-    // The inline exponential of the correlations against std::exp: a grid
-    // over its range (|x| < 700) and beyond it, and random points
-    {
-        worst w;
-        for (label i = -740000; i <= 709000; ++i)
-        {
-            const scalar x = 1e-3*i + 1.234567e-5;
-            w.add
-            (
-                fastMath::exp(x), std::exp(x), "{\"x\": " + str(x) + "}"
-            );
-        }
-        for (label i = 0; i < 200000; ++i)
-        {
-            const scalar x = rnd.position<scalar>(-1, 1)*pow(10, -i % 4);
-            w.add
-            (
-                fastMath::exp(x), std::exp(x), "{\"x\": " + str(x) + "}"
-            );
-        }
-        write(first, "exp_fastMath", w);
         largest = max(largest, w.err);
     }
 

@@ -13,7 +13,6 @@ License
 
 #include "henderson.H"
 #include "checkedRead.H"
-#include "fastMath.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -36,7 +35,7 @@ namespace
 // exp(-a/b) for a, b >= 0, without dividing by zero: 0 once a/b > 700
 inline Foam::scalar expMinusRatio(const Foam::scalar a, const Foam::scalar b)
 {
-    return (a >= 700*b) ? 0 : Foam::fastMath::exp(-a/b);
+    return (a >= 700*b) ? 0 : Foam::exp(-a/b);
 }
 
 // Mach numbers bounding the interpolated range of eq. (7)
@@ -238,7 +237,7 @@ Foam::scalar Foam::dragModels::henderson::preparedRelaxationRate
         const scalar x = cf[6]*sqrtU;
         const scalar pressure =
             ((4.5 + 0.38*a)/(1 + a) + 0.1*M2 + 0.2*sqr(sqr(M2)))
-           *(x >= 700 ? 0 : fastMath::exp(-x));
+           *(x >= 700 ? 0 : exp(-x));
 
         CdRe = cf[3] + pressure*Re + cf[4]*sqr(U);
     }

@@ -13,7 +13,6 @@ License
 
 #include "magnus.H"
 #include "mathematicalConstants.H"
-#include "fastMath.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -138,11 +137,7 @@ Foam::vector Foam::liftModels::magnus::preparedAcceleration
 
         Comega =
             0.375
-           *(
-                0.45
-              + (2*gammaOmega - 0.45)
-               *fastMath::exp(-0.075*fastMath::exp(lnPower))
-            )
+           *(0.45 + (2*gammaOmega - 0.45)*exp(-0.075*exp(lnPower)))
            /gammaOmega;
     }
 
