@@ -294,3 +294,19 @@ def test_target_error_cap_is_said(case: Path) -> None:
     report = json.loads((_out(case) / "targetError.json").read_text())
     assert not report["reached"] and report["trials_per_angle_and_shape"] == 6000
     assert "NOT reached" in proc.stdout + proc.stderr
+
+
+def test_block_random_draws_are_those_of_foam_random() -> None:
+    """The sampler's inline generator (``Foam::blockRandom``) against OpenFOAM's
+    own ``Foam::Random``: 10^6 mixed uniform and Gaussian draws per seed, equal
+    to the bit (``Test-blockRandom``; seeds as the sampler's streams give them,
+    up to 2^31 - 1)."""
+    exe = Path(os.environ["FOAM_USER_APPBIN"]) / "Test-blockRandom"
+    assert exe.is_file(), f"{exe} is not built (tests/unit/Allwmake)"
+    seeds = ("0", "1", "2", "12345", "1073741824", "2147483647")
+    proc = subprocess.run([str(exe), "-draws", "1000000", *seeds], capture_output=True, text=True, timeout=300)
+    rows = [line.split() for line in proc.stdout.splitlines()]
+    assert [r[0] for r in rows] == list(seeds), proc.stdout + proc.stderr
+    for seed, draws, mismatches, first in rows:
+        assert (int(draws), int(mismatches), int(first)) == (1_000_000, 0, -1), (seed, mismatches, first)
+    assert proc.returncode == 0

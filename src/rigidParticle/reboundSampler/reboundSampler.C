@@ -15,6 +15,7 @@ License
 #include "checkedRead.H"
 #include "randomOrientation.H"
 #include "streamSeed.H"
+#include "blockRandom.H"
 #include "mathematicalConstants.H"
 
 #include <atomic>
@@ -29,80 +30,6 @@ using Foam::constant::mathematical::pi;
 
 namespace
 {
-
-//- An inline copy of Foam::Random (OpenFOAM v1912) for the trials of a
-//  block: the same generator (Rand48 seeded by the seed), the same
-//  uniform01 and the same polar Box-Muller GaussNormal with its cached
-//  second value, so the same draws (to the bit in the baseline; in
-//  sampleBlock's x86-64-v3 clone the fused multiply-adds of v1^2 + v2^2
-//  and of Marsaglia's sums round once: round-off), without the library calls
-//  of Random per draw.  uniform01 is std::uniform_real_distribution's
-//  generate_canonical for Rand48 (range 2^31, so two draws u1, u2) without
-//  its long double: (u1 + 2^31 u2)/2^62, one rounding (the products by
-//  powers of two are exact), 1 mapped to the largest double below it
-class blockRandom
-{
-    Foam::Rand48 generator_;
-    bool hasGaussSample_;
-    Foam::scalar gaussSample_;
-
-    static_assert
-    (
-        Foam::Rand48::min() == 0 && Foam::Rand48::max() == 0x7FFFFFFF,
-        "blockRandom: the range of Rand48"
-    );
-
-    Foam::scalar uniform01()
-    {
-        const Foam::scalar u1 = generator_();
-        const Foam::scalar u2 = generator_();
-        const Foam::scalar r = (u1 + u2*2147483648.0)/4611686018427387904.0;
-        return
-            __builtin_expect(r >= 1, 0)
-          ? std::nextafter(Foam::scalar(1), Foam::scalar(0))
-          : r;
-    }
-
-public:
-
-    explicit blockRandom(const Foam::label seed)
-    :
-        generator_(seed),
-        hasGaussSample_(false),
-        gaussSample_(0)
-    {}
-
-    template<class Type>
-    Type sample01()
-    {
-        return uniform01();
-    }
-
-    template<class Type>
-    Type GaussNormal()
-    {
-        if (hasGaussSample_)
-        {
-            hasGaussSample_ = false;
-            return gaussSample_;
-        }
-        Foam::scalar rsq, v1, v2;
-        do
-        {
-            v1 = 2*uniform01() - 1;
-            v2 = 2*uniform01() - 1;
-            rsq = Foam::sqr(v1) + Foam::sqr(v2);
-        } while (rsq >= 1 || rsq == 0);
-
-        const Foam::scalar fac = Foam::sqrt(-2*Foam::log(rsq)/rsq);
-
-        gaussSample_ = v1*fac;
-        hasGaussSample_ = true;
-
-        return v2*fac;
-    }
-};
-
 
 //- The bins of the angles (alpha2, beta2) of the tallies without atan2 and
 //  asin: alpha2 = atan2(y, x) (y >= 0) is monotonic in the pseudo-angle
