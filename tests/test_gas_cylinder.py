@@ -8,6 +8,7 @@ wall is hotter than T0 = 267.9 K and heats the gas).
 from __future__ import annotations
 
 import json
+import math
 import os
 import subprocess
 from pathlib import Path
@@ -213,3 +214,48 @@ def test_parallel_agrees_with_serial(coarse_gas_case: Path) -> None:
     parallel = summary(ensure_gas_case("coarse", parallel=True))
     for key in ("standoff_m", "p_stag_Pa"):
         assert parallel[key] == pytest.approx(serial[key], rel=0.005), key
+
+
+def test_change_cells_finds_the_changed_cells(coarse_gas_case: Path, tmp_path: Path) -> None:
+    """``python -m dustyfoam.gas change-cells``: between two written times that
+    differ in p by +10 %, -5 % and +2 % in three cells only (T unchanged), the
+    command names those cells in that order with their centres; the squared
+    changes 0.01, 0.0025, 0.0004 (sum 0.0129) put 50 % of the sum in 1 cell,
+    90 % in 2 and 99 % in 3; RMS sqrt(0.0129/N). A missing time or field is
+    refused by name."""
+    from dustyfoam.gas import GasCaseError, _replace_internal_field, change_cells
+
+    case = tmp_path / "gas"
+    (case / "0").mkdir(parents=True)
+    (case / "0" / "C").write_bytes((coarse_gas_case / "0" / "C").read_bytes())
+    t = latest_time(coarse_gas_case)
+    p = np.asarray(FoamFieldFile(coarse_gas_case / t / "p").internal_field, dtype=float)
+    cells = [1234, 17, 5000]
+    q = p.copy()
+    for k, f in zip(cells, (1.1, 0.95, 1.02)):
+        q[k] *= f
+    for time, values in (("1", p), ("2", q)):
+        (case / time).mkdir()
+        for name in ("p", "T"):
+            (case / time / name).write_bytes((coarse_gas_case / t / name).read_bytes())
+        _replace_internal_field(case / time / "p", values)
+    proc = subprocess.run(
+        ["python", "-m", "dustyfoam.gas", "change-cells", "-case", str(case), "-times", "1", "2", "-top", "4",
+         "-o", str(tmp_path / "change.json")], capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert "cells holding 50/90/99 % of the squared change: 1/2/3" in proc.stdout
+    result = json.loads((tmp_path / "change.json").read_text())
+    fp = result["fields"]["p"]
+    assert [c["cell"] for c in fp["largest"][:3]] == cells
+    for c, d in zip(fp["largest"], (0.1, 0.05, 0.02)):
+        assert c["change"] == pytest.approx(d, rel=1e-7)  # the fields are written to 10 digits
+    C = np.asarray(FoamFieldFile(case / "0" / "C").internal_field, dtype=float)
+    assert (fp["largest"][0]["x"], fp["largest"][0]["y"]) == (C[1234, 0], C[1234, 1])
+    assert fp["largest"][3]["change"] < 1e-9  # the others did not change (but for the written digits)
+    assert fp["rms"] == pytest.approx(math.sqrt(0.0129 / len(C)), rel=1e-6)
+    assert result["fields"]["T"]["max"] == 0 and result["fields"]["T"]["cells_holding_percent"]["50"] == 0
+
+    with pytest.raises(GasCaseError, match="no time folder 3"):
+        change_cells(case, "1", "3", ["p"])
+    with pytest.raises(GasCaseError, match="no field 'rho'"):
+        change_cells(case, "1", "2", ["rho"])
