@@ -173,7 +173,8 @@ def test_reach_rule() -> None:
 def test_markdown_and_json_fields(tmp_path: Path) -> None:
     rows = [C.row_shielding(shielding_table(0.4, 0.2), CYL)]
     meta = {"gas_level": {"level": "coarse", "cells": 7560, "note": "the coarse level"}, "seeds": [1, 2, 3, 4],
-            "parcels": 100, "trials": 10, "jobs": 2, "wall_time_s": 1.0, "load_before": 0.0, "load_after": 0.0}
+            "parcels": C.study_parcels(), "trials": 10, "jobs": 2, "wall_time_s": 1.0, "load_before": 0.0,
+            "load_after": 0.0}
     C.write_table(rows, meta, tmp_path, {"fig10.png": "Fig. 10"})
     data = json.loads((tmp_path / "claims.json").read_text())
     row = data["rows"][0]
@@ -182,6 +183,28 @@ def test_markdown_and_json_fields(tmp_path: Path) -> None:
     assert {"name", "configuration", "value", "stderr"} <= set(row["measures"][0])
     text = (tmp_path / "claims.md").read_text()
     assert "![Fig. 10](fig10.png)" in text and row["rule"] in text and "coarse" in text
+
+
+def test_parcels_per_study() -> None:
+    """--parcels-scale scales every study, --parcels STUDY=N then sets single
+    ones; unknown studies and N < 1 are refused by name; claims.md says whether
+    the collisional runs reached the parcels of their convergence study."""
+    assert C.study_parcels() == C.PARCELS
+    scaled = C.study_parcels(2.0, {"dsmc_1e-3": 48000})
+    assert scaled == {**{k: 2 * v for k, v in C.PARCELS.items()}, "dsmc_1e-3": 48000}
+    assert C.parcels_for(C.Config("sphere", True), 2.0, {"dsmc_1e-3": 48000}) == 48000
+    assert C.parcels_for(C.Config("sphere", True, "1e-4"), 2.0, {"dsmc_1e-3": 48000}) == 2 * C.PARCELS["dsmc_1e-4"]
+    assert C.parse_parcels("dsmc_1e-4=12000") == ("dsmc_1e-4", 12000)
+    with pytest.raises(ValueError, match="unknown study 'dsmc'"):
+        C.study_parcels(1.0, {"dsmc": 10})
+    with pytest.raises(ValueError, match="at least 1 parcel"):
+        C.study_parcels(1.0, {"none": 0})
+    with pytest.raises(Exception, match="expected STUDY=N"):
+        C.parse_parcels("48000")
+    assert "not converged" in C.convergence_note(C.study_parcels())
+    assert "dsmc_1e-3: 3000 < 48000" in C.convergence_note(C.study_parcels())
+    converged = C.study_parcels(1.0, C.CONVERGED_PARCELS)
+    assert "not converged" not in C.convergence_note(converged)
 
 
 # --------------------------------------------------------------------------- #

@@ -1,7 +1,7 @@
 """The paper's conclusions as a table of numbers: ``studies/claims.json`` and ``claims.md``.
 
 ``python -m dustyfoam.claims [--gas DIR] [--out DIR] [--seeds K] [--jobs J]
-[--readings NAME ...] [--parcels-scale F] [--trials N]`` (run by
+[--readings NAME ...] [--parcels-scale F] [--parcels STUDY=N ...] [--trials N]`` (run by
 ``tutorials/cylinderM3/Allrun-figures``).
 
 Every statement of the paper's sections 3 and 7 is one row: the measures
@@ -155,11 +155,61 @@ budget of Allrun-figures on 2 cores does not reach it for every measure of
 the collisional runs)."""
 
 
-def parcels_for(config: Config, scale: float = 1.0) -> int:
-    """The parcels of a configuration's runs (``scale`` x PARCELS of its study)."""
-    study = ("sigma1.728" if config.sizes != "mono" else
-             f"dsmc_{config.alpha}" if config.collisions else "none")
-    return max(1, int(round(scale * PARCELS[study])))
+CONVERGED_PARCELS: dict[str, int] = {"dsmc_1e-3": 48000, "dsmc_1e-4": 12000}
+"""Parcels of the collisional studies at which their wall-energy fraction no
+longer depends on the parcels (doc/paper-claims.md, "Collisions: time step,
+parcels and cells": at 1e-3 48 000 within ~1.5 % of 96 000's; at 1e-4 12 000
+within 2 % of 3000's)."""
+
+
+def study_of(config: Config) -> str:
+    """The key of ``config``'s study in PARCELS."""
+    return ("sigma1.728" if config.sizes != "mono" else
+            f"dsmc_{config.alpha}" if config.collisions else "none")
+
+
+def study_parcels(scale: float = 1.0, override: dict[str, int] | None = None) -> dict[str, int]:
+    """Parcels per study: ``scale`` x PARCELS, then the studies of ``override`` set."""
+    parcels = {k: max(1, int(round(scale * v))) for k, v in PARCELS.items()}
+    for k, n in (override or {}).items():
+        if k not in PARCELS:
+            raise ValueError(f"--parcels {k}={n}: unknown study '{k}'; choose one of: {', '.join(PARCELS)}")
+        if n < 1:
+            raise ValueError(f"--parcels {k}={n}: at least 1 parcel")
+        parcels[k] = n
+    return parcels
+
+
+def parcels_for(config: Config, scale: float = 1.0, override: dict[str, int] | None = None) -> int:
+    """The parcels of a configuration's runs (``scale`` x PARCELS of its study, or ``override``'s)."""
+    return study_parcels(scale, override)[study_of(config)]
+
+
+def parse_parcels(text: str) -> tuple[str, int]:
+    """``STUDY=N`` of ``--parcels``."""
+    study, sep, n = text.partition("=")
+    if not sep:
+        raise argparse.ArgumentTypeError(f"'{text}': expected STUDY=N, e.g. dsmc_1e-3=48000")
+    try:
+        return study, int(n)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}': N = '{n}' is not an integer") from None
+
+
+def convergence_note(parcels: dict[str, int]) -> str:
+    """What claims.md says of the collisional runs' parcels."""
+    short = {k: n for k, n in CONVERGED_PARCELS.items() if parcels[k] < n}
+    if not short:
+        return ("The collisional configurations (`*_dsmc_*`) ran with at least the parcels at which their "
+                f"wall-energy fraction stops depending on them ({CONVERGED_PARCELS}; doc/paper-claims.md, "
+                "\"Collisions: time step, parcels and cells\").")
+    return ("The collisional configurations (`*_dsmc_*`) are not converged in the number of parcels "
+            f"({', '.join(f'{k}: {parcels[k]} < {n}' for k, n in short.items())}): a parcel "
+            "collides as one, and at these N the parcels in the wall cells of the rebounded layer are optically "
+            "thick (their runs warn); with more parcels the shielding grows (doc/paper-claims.md, \"Collisions: "
+            "time step, parcels and cells\"). Their numbers are those of their N, not predictions; "
+            f"`--parcels {' '.join(f'{k}={n}' for k, n in CONVERGED_PARCELS.items())}` gives converged ones "
+            "(hours of CPU on medium).")
 
 TRIALS = 50000
 """Rebounds per angle, shape and seed of the rebound study."""
@@ -639,6 +689,7 @@ class Plan:
     parcels_scale: float = 1.0
     trials: int = TRIALS
     jobs: int = 2
+    parcels_override: dict[str, int] = field(default_factory=dict)
 
 
 def _rebound_task(args: tuple[Reading, int, int, Path]) -> tuple[str, dict[str, float], str]:
@@ -662,7 +713,7 @@ def run_all(plan: Plan) -> tuple[Table, dict[str, list[str]]]:
         cyl_readings.insert(0, READINGS["default"])
     # dsmc runs first: the longest, so the two workers end together
     configs = sorted(CONFIGS, key=lambda c: not c.collisions)
-    tasks_cyl = [(c, r, s, parcels_for(c, plan.parcels_scale), plan.gas, plan.out)
+    tasks_cyl = [(c, r, s, parcels_for(c, plan.parcels_scale, plan.parcels_override), plan.gas, plan.out)
                  for r in cyl_readings for c in configs if c.name in _wanted(r)
                  for s in plan.seeds]
     samples: dict[str, dict[str, list[float]]] = {}
@@ -751,10 +802,7 @@ def markdown(records: list[dict[str, object]], meta: dict[str, object], pictures
         f"before, {meta['load_after']} after); finished runs are reused, and the cylinder runs of the table took "
         f"{meta.get('runs_wall_time_s', '?')} s of wall time in all when they were made (each case's "
         f"`postProcessing/wallTime.txt`).", "",
-        "The collisional configurations (`*_dsmc_*`) are not converged in the number of parcels: a parcel "
-        "collides as one, and at these N the parcels in the wall cells of the rebounded layer are optically "
-        "thick (their runs warn); with more parcels the shielding grows (doc/paper-claims.md, \"Collisions: "
-        "time step, parcels and cells\"). Their numbers are those of their N, not predictions.", "",
+        convergence_note(meta["parcels"]), "",  # type: ignore[arg-type]
         "| reading | claim | paper | key numbers (mean ± s.e. over the seeds) | verdict | rule |",
         "|---|---|---|---|---|---|",
     ]
@@ -793,11 +841,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=4, help="independent seeds (default 4)")
     parser.add_argument("--parcels-scale", type=float, default=1.0,
                         help=f"times the parcels of each study (default 1: {PARCELS})")
+    parser.add_argument("--parcels", nargs="+", type=parse_parcels, default=[], metavar="STUDY=N",
+                        help="the parcels of single studies, after --parcels-scale (e.g. dsmc_1e-3=48000 "
+                             "dsmc_1e-4=12000: the collisional runs converged in the parcels)")
     parser.add_argument("--trials", type=int, default=TRIALS)
     parser.add_argument("--jobs", type=int, default=2, help="solver processes at a time (default 2)")
     parser.add_argument("--readings", nargs="*", default=list(READINGS), choices=list(READINGS))
     parser.add_argument("--no-pictures", action="store_true")
     args = parser.parse_args(argv)
+    override = dict(args.parcels)
+    try:
+        parcels = study_parcels(args.parcels_scale, override)
+    except ValueError as err:
+        parser.error(str(err))
     if args.gas is None:
         from dustyfoam.gascase import STUDIES_LEVEL, converged_case
 
@@ -806,7 +862,7 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out.resolve()
     out.mkdir(parents=True, exist_ok=True)
     plan = Plan(args.gas.resolve(), out, list(range(1, args.seeds + 1)), [READINGS[n] for n in args.readings],
-                args.parcels_scale, args.trials, args.jobs)
+                args.parcels_scale, args.trials, args.jobs, override)
     table, cases = run_all(plan)
     rows = [r for reading in plan.readings for r in build_rows(table, reading)]
     pictures: dict[str, str] = {}
@@ -816,7 +872,7 @@ def main(argv: list[str] | None = None) -> int:
         pictures = P.claims_pictures(cases, out, gas_caption(plan.gas))
     meta: dict[str, object] = {
         "gas_level": gas_level(plan.gas), "seeds": plan.seeds,
-        "parcels": {k: max(1, int(round(plan.parcels_scale * v))) for k, v in PARCELS.items()},
+        "parcels": parcels,
         "trials": plan.trials,
         "jobs": plan.jobs, "wall_time_s": round(time.perf_counter() - start, 1),
         "runs_wall_time_s": round(sum(sum(v) for k, m in table.samples.items() if k.startswith("cylinder:")
