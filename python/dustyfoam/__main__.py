@@ -88,7 +88,8 @@ def _gas_options(parser: argparse.ArgumentParser) -> None:
                         help="check: caseParameters and the mesh patches; init: 0/ from Billig's"
                              " bow shock (needs 0/C); map: 0/ from a converged coarser case"
                              " (--source); summary: postProcessing/gasSummary.json; grid-study:"
-                             " three levels and their Richardson extrapolation")
+                             " three levels and their Richardson extrapolation; change-cells: the"
+                             " cells that carry the change between two times (--times)")
     parser.add_argument("--case", type=Path, default=Path("."), help="the gas case (default: .)")
     parser.add_argument("--time", default=None,
                         help="summary: the time to evaluate (default: the latest)")
@@ -97,8 +98,13 @@ def _gas_options(parser: argparse.ArgumentParser) -> None:
                         help="grid-study: three mesh levels (default: xcoarse coarse medium)")
     parser.add_argument("--parallel", action="store_true",
                         help="grid-study: run the missing levels on 2 ranks")
+    parser.add_argument("--times", nargs=2, default=None, metavar=("A", "B"),
+                        help="change-cells: the two written times")
+    parser.add_argument("--fields", nargs="+", default=None, metavar="FIELD",
+                        help="change-cells: scalar fields (default: p T)")
+    parser.add_argument("--top", type=int, default=None, help="change-cells: cells listed per field (default 15)")
     parser.add_argument("-o", "--output", default=None, metavar="FILE",
-                        help="grid-study: the JSON to write (default: gridStudy.json)")
+                        help="grid-study: the JSON to write (default: gridStudy.json); change-cells: also as JSON")
 
 
 def _gas_forward(argv: list[str]) -> int:
@@ -259,7 +265,7 @@ COMMANDS: dict[str, Command] = {
                     _mesh_options, forward=_mesh_forward),
     "body-mesh": Command("write the shock-fitted gmsh mesh of any blunt 2D body (a points or .geo contour)",
                          _module_options("bodymesh"), _module_run("bodymesh")),
-    "gas": Command("gas case steps: check, init, map, summary, grid-study",
+    "gas": Command("gas case steps: check, init, map, summary, grid-study, change-cells",
                    _gas_options, forward=_gas_forward),
     "particles": Command("particle case steps: import-gas, check, summary",
                          _particles_options, forward=_particles_forward),
