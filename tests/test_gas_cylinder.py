@@ -217,13 +217,14 @@ def test_parallel_agrees_with_serial(coarse_gas_case: Path) -> None:
 
 
 def test_change_cells_finds_the_changed_cells(coarse_gas_case: Path, tmp_path: Path) -> None:
-    """``python -m dustyfoam.gas change-cells``: between two written times that
+    """``python -m dustyfoam gas change-cells``: between two written times that
     differ in p by +10 %, -5 % and +2 % in three cells only (T unchanged), the
     command names those cells in that order with their centres; the squared
     changes 0.01, 0.0025, 0.0004 (sum 0.0129) put 50 % of the sum in 1 cell,
     90 % in 2 and 99 % in 3; RMS sqrt(0.0129/N). A missing time or field is
     refused by name."""
-    from dustyfoam.gas import GasCaseError, _replace_internal_field, change_cells
+    from dustyfoam.gas import GasCaseError, _replace_internal_field
+    from dustyfoam.gaschange import change_cells
 
     case = tmp_path / "gas"
     (case / "0").mkdir(parents=True)
@@ -240,7 +241,7 @@ def test_change_cells_finds_the_changed_cells(coarse_gas_case: Path, tmp_path: P
             (case / time / name).write_bytes((coarse_gas_case / t / name).read_bytes())
         _replace_internal_field(case / time / "p", values)
     proc = subprocess.run(
-        ["python", "-m", "dustyfoam.gas", "change-cells", "-case", str(case), "-times", "1", "2", "-top", "4",
+        ["python", "-m", "dustyfoam", "gas", "change-cells", "--case", str(case), "--times", "1", "2", "--top", "4",
          "-o", str(tmp_path / "change.json")], capture_output=True, text=True, check=False)
     assert proc.returncode == 0, proc.stderr
     assert "cells holding 50/90/99 % of the squared change: 1/2/3" in proc.stdout

@@ -110,7 +110,13 @@ def _gas_options(parser: argparse.ArgumentParser) -> None:
 def _gas_forward(argv: list[str]) -> int:
     from dustyfoam import gas
 
-    gas.main(single_dash(argv, {"--output": "-o"}))
+    args = single_dash(argv, {"--output": "-o"})
+    if args and args[0] == "change-cells":
+        from dustyfoam import gaschange
+
+        gaschange.main(args[1:])
+    else:
+        gas.main(args)
     return 0
 
 

@@ -7,7 +7,6 @@ Usage (from a case folder, after ``. etc/bashrc``)::
     python -m dustyfoam.gas map -source SRC [-case DIR]   # 0/ from a converged coarser case
     python -m dustyfoam.gas summary [-case DIR]   # postProcessing/gasSummary.json
     python -m dustyfoam.gas grid-study [-levels xcoarse coarse medium] [-parallel] [-o gridStudy.json]
-    python -m dustyfoam.gas change-cells -times A B [-fields p T] [-top 15] [-case DIR] [-o FILE.json]
 
 ``grid-study`` takes the converged levels from the cache (``dustyfoam.gascase``,
 running what is missing, sequenced), and writes, for standoff, p_stag, cd,
@@ -22,16 +21,6 @@ this case) by the free stream upstream of Billig's predicted bow shock and the
 local oblique-shock state behind it, with the velocity ramped linearly to zero
 over one predicted standoff distance from the wall. It needs the cell centres
 in ``0/C`` (``postProcess -func writeCellCentres -time 0``).
-
-``change-cells`` says where a run that does not converge changes: the
-relative change |f_B - f_A|/|f_A| of each named field per cell between the
-written times A and B (two consecutive iterations for the change of one
-iteration), its RMS and maximum, how many cells hold 50, 90 and 99 % of its
-sum of squares, and the cells of the largest change with their centres
-(x, y, distance from the origin) and the values at A and B. A stall
-concentrated in a few cells (a shock leaving the domain through an outlet,
-a corner) shows as a handful of cells holding most of the change. A
-decomposed run needs its times reconstructed (``reconstructPar -times A,B``).
 
 ``map`` is the grid-sequencing start: U, p and T of the latest time of a
 converged case ``SRC`` on another mesh of the same domain, interpolated
@@ -652,87 +641,15 @@ def run_grid_study(levels: list[str], parallel: bool, out: Path) -> dict:
 # ----------------------------------------------------------------------------
 
 
-# ----------------------------------------------------------------------------
-# change-cells
-# ----------------------------------------------------------------------------
-
-
-def change_cells(case: Path, time_a: str, time_b: str, fields: list[str], top: int = 15) -> dict[str, object]:
-    """The cells carrying the relative change of ``fields`` between two written
-    times (see the module's description); a dict per field."""
-    cfile = case / "0" / "C"
-    if not cfile.is_file():
-        raise GasCaseError(f"no cell centres {cfile}: run 'postProcess -func writeCellCentres -time 0'")
-    C = np.asarray(FoamFieldFile(cfile).internal_field, dtype=float)
-    for t in (time_a, time_b):
-        if not (case / t).is_dir():
-            raise GasCaseError(f"{case}: no time folder {t} (a decomposed run: reconstructPar -times {time_a},{time_b})")
-    out: dict[str, object] = {"case": str(case), "times": [time_a, time_b], "cells": int(len(C)), "fields": {}}
-    for name in fields:
-        values = []
-        for t in (time_a, time_b):
-            path = case / t / name
-            if not path.is_file():
-                raise GasCaseError(f"{path}: no field '{name}' at time {t}")
-            try:
-                v = np.asarray(FoamFieldFile(path).internal_field, dtype=float)
-            except (ValueError, TypeError):
-                raise GasCaseError(f"{path}: internalField of '{name}' is not a list of numbers "
-                                   "(a macro or an expression: compare written solution times)") from None
-            if v.ndim == 0:
-                v = np.full(len(C), float(v))
-            if v.ndim != 1 or len(v) != len(C):
-                raise GasCaseError(f"{path}: '{name}' is not a scalar field of the {len(C)} cells")
-            values.append(v)
-        a, b = values
-        d = np.abs(b - a) / np.maximum(np.abs(a), 1e-300)
-        order = np.argsort(d)[::-1]
-        sq = d[order] ** 2
-        total = float(sq.sum())
-        share = np.cumsum(sq) / total if total > 0 else np.ones_like(sq)
-        holding = {f"{int(q * 100)}": int(np.searchsorted(share, q) + 1) if total > 0 else 0 for q in (0.5, 0.9, 0.99)}
-        out["fields"][name] = {  # type: ignore[index]
-            "rms": float(np.sqrt(np.mean(d**2))),
-            "max": float(d[order[0]]),
-            "cells_holding_percent": holding,
-            "largest": [
-                {"cell": int(k), "x": float(C[k, 0]), "y": float(C[k, 1]), "r": float(np.hypot(C[k, 0], C[k, 1])),
-                 "change": float(d[k]), "at_a": float(a[k]), "at_b": float(b[k])}
-                for k in order[:top]
-            ],
-        }
-    return out
-
-
-def change_table(result: dict[str, object]) -> str:
-    """``change_cells``'s result as Markdown."""
-    t_a, t_b = result["times"]  # type: ignore[misc]
-    lines = [f"Relative change per cell between times {t_a} and {t_b} ({result['cells']} cells)"]
-    for name, f in result["fields"].items():  # type: ignore[union-attr]
-        h = f["cells_holding_percent"]
-        lines += ["", f"{name}: RMS {f['rms']:.3e}, max {f['max']:.3e}; cells holding 50/90/99 % of the "
-                  f"squared change: {h['50']}/{h['90']}/{h['99']}", "",
-                  f"| cell | x [mm] | y [mm] | r [mm] | change | {name} at {t_a} | {name} at {t_b} |",
-                  "|---|---|---|---|---|---|---|"]
-        for c in f["largest"]:
-            lines.append(f"| {c['cell']} | {c['x'] * 1e3:.3f} | {c['y'] * 1e3:.3f} | {c['r'] * 1e3:.3f} | "
-                         f"{c['change']:.3e} | {c['at_a']:.5g} | {c['at_b']:.5g} |")
-    return "\n".join(lines)
-
-
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m dustyfoam.gas", description=__doc__.split("\n")[0])
-    parser.add_argument("step", choices=("check", "init", "map", "summary", "grid-study", "change-cells"))
+    parser.add_argument("step", choices=("check", "init", "map", "summary", "grid-study"))
     parser.add_argument("-case", default=".")
     parser.add_argument("-source", default=None, help="map: the converged coarser case")
     parser.add_argument("-levels", nargs=3, default=["xcoarse", "coarse", "medium"], help="grid-study: three levels")
     parser.add_argument("-parallel", action="store_true", help="grid-study: run missing levels on 2 ranks")
-    parser.add_argument("-o", dest="output", default=None,
-                        help="grid-study: output JSON (default gridStudy.json); change-cells: also the result as JSON")
+    parser.add_argument("-o", dest="output", default="gridStudy.json", help="grid-study: output JSON")
     parser.add_argument("-time", default=None, help="summary: time to evaluate (default latest)")
-    parser.add_argument("-times", nargs=2, metavar=("A", "B"), help="change-cells: the two written times")
-    parser.add_argument("-fields", nargs="+", default=["p", "T"], help="change-cells: scalar fields (default p T)")
-    parser.add_argument("-top", type=int, default=15, help="change-cells: cells listed per field (default 15)")
     args = parser.parse_args(argv)
     case = Path(args.case).resolve()
     try:
@@ -747,17 +664,8 @@ def main(argv: list[str] | None = None) -> None:
                 raise GasCaseError("map needs -source DIR (a converged case on a coarser mesh)")
             n = map_fields(case, Path(args.source).resolve())
             print(f"initial field mapped from {args.source} to {n} cells")
-        elif args.step == "change-cells":
-            if args.times is None:
-                raise GasCaseError("change-cells needs -times A B (two written times of the case)")
-            if args.top < 1:
-                raise GasCaseError(f"-top {args.top}: at least 1")
-            result = change_cells(case, args.times[0], args.times[1], args.fields, args.top)
-            if args.output is not None:
-                Path(args.output).write_text(json.dumps(result, indent=1) + "\n")
-            print(change_table(result))
         elif args.step == "grid-study":
-            study = run_grid_study(args.levels, args.parallel, Path(args.output or "gridStudy.json"))
+            study = run_grid_study(args.levels, args.parallel, Path(args.output))
             print(grid_table(study))
         else:
             s = write_summary(case, args.time)
