@@ -156,10 +156,10 @@ the collisional runs)."""
 
 
 CONVERGED_PARCELS: dict[str, int] = {"dsmc_1e-3": 48000, "dsmc_1e-4": 12000}
-"""Parcels of the collisional studies at which their wall-energy fraction no
-longer depends on the parcels (doc/paper-claims.md, "Collisions: time step,
-parcels and cells": at 1e-3 48 000 within ~1.5 % of 96 000's; at 1e-4 12 000
-within 2 % of 3000's)."""
+"""Parcels of the collisional studies at which their wall-energy fraction
+changes by ~2 % or less with more parcels (doc/paper-claims.md, "Collisions:
+time step, parcels and cells": at 1e-3 48 000 -> 96 000 changed it by
+-1.3 %; at 1e-4 3000 -> 12 000 by -2 %)."""
 
 
 def study_of(config: Config) -> str:
@@ -200,8 +200,8 @@ def convergence_note(parcels: dict[str, int]) -> str:
     """What claims.md says of the collisional runs' parcels."""
     short = {k: n for k, n in CONVERGED_PARCELS.items() if parcels[k] < n}
     if not short:
-        return ("The collisional configurations (`*_dsmc_*`) ran with at least the parcels at which their "
-                f"wall-energy fraction stops depending on them ({CONVERGED_PARCELS}; doc/paper-claims.md, "
+        return ("The collisional configurations (`*_dsmc_*`) ran with at least the parcels beyond which their "
+                f"wall-energy fraction changed by ~2 % or less ({CONVERGED_PARCELS}; doc/paper-claims.md, "
                 "\"Collisions: time step, parcels and cells\").")
     return ("The collisional configurations (`*_dsmc_*`) are not converged in the number of parcels "
             f"({', '.join(f'{k}: {parcels[k]} < {n}' for k, n in short.items())}): a parcel "

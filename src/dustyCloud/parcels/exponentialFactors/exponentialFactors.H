@@ -20,7 +20,7 @@ Description
     u0 t + (k (w - u0) + a) t^2 phi2(k t) for the relaxation rate k.
     Below x = 0.2 their alternating Taylor series (to x^10, fewer terms
     for small x), above it the expm1 forms. tests/test_phi_functions.py
-    checks them against values computed to 50 digits.
+    checks them against values computed to 80 digits.
 
 SourceFiles
     exponentialFactors.H
@@ -42,9 +42,9 @@ namespace exponentialFactors
 
 // Below this x, phi1 and phi2 are their Taylor series to x^10 (to fewer
 // terms for small x: series): the truncation is below 5e-17 of the value
-// (x^11/12! at x = 0.2) and the alternating
-// series' round-off about an ulp, more accurate than the expm1 forms (the
-// phi2 one loses about 2/x ulp to cancellation) and cheaper
+// (x^11/12! at x = 0.2) and the alternating series' round-off about an
+// ulp, more accurate than the expm1 forms (the phi2 one loses about 2/x
+// ulp to cancellation) and cheaper
 constexpr scalar seriesBelow = 0.2;
 
 // 1/(n + 1)! and 1/(n + 2)!, n = 0..10
