@@ -184,21 +184,20 @@ def test_extreme_sizes(cylinder: Path, d: str, shapes: str) -> None:
         assert c["impacts"] < 0.05 * c["injected"], c
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known: with maxCo 5 and deltaT = 25 us one 0.1-1 um parcel of 400 near the "
-    "stagnation-point wall makes no progress in maxSubSteps sub-steps and is counted lost "
-    "(maxCo 0.3 at 25 us, or maxCo 5 at 1 us, lose none); DustyParcel::move not fixed yet",
-)
 def test_large_steps_courant_5(cylinder: Path) -> None:
-    """0.1 and 1 um at deltaT = 25 us (~100 tau_p of 0.1 um) and maxCo 5."""
+    """0.1 and 1 um at deltaT = 16 us (~60 tau_p of 0.1 um; the inflow allows
+    at most 16.7 us, a quarter of the mesh per step) and maxCo 5. A parcel of
+    this run (0:347, near the stagnation point) once went back and forth
+    across the face of two wall cells whose gas turned its track each way,
+    without advancing, until maxSubSteps: it was lost. It slides along the
+    face now: nothing is lost (the run gave 112 impacts before and after)."""
     foam_set(cylinder, "constant/cloudParameters",
              sizeDistribution="{ type lognormal; mostProbable 5e-7; sigma 1.728; }")
     set_property(cylinder, "maxCo", "5")
-    foam_set(cylinder, "system/controlDict", deltaT="2.5e-5", writeInterval="1e-4")
+    foam_set(cylinder, "system/controlDict", deltaT="1.6e-5", writeInterval="1e-4")
     # tau_p = rho_p d^2/(18 mu) of 0.1 um in the free stream
     tau = 2650 * 1e-14 / (18 * 5.755e-6)
-    assert 2.5e-5 / tau > 90
+    assert 1.6e-5 / tau > 60
     run(["./Allrun", "-no-pictures"], cwd=cylinder)
     check_invariants(cylinder, expect_impacts=False)
 

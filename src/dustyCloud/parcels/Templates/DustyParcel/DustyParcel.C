@@ -311,6 +311,10 @@ bool Foam::DustyParcel<ParcelType>::move
     vector x(Zero);
     label c = -1;
 
+    // The internal face through which the parcel entered cell c in this
+    // step's previous sub-step (-1: none)
+    label entryFace = -1;
+
     while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
     {
         if (++nSubSteps > maxSubSteps)
@@ -384,7 +388,21 @@ bool Foam::DustyParcel<ParcelType>::move
             }
 
             label facei = -1;
-            const scalar lambda = planes.exit(celli, x, s, facei);
+            scalar lambda = planes.exit(celli, x, s, facei);
+
+            // Leaving at once through the face it has just entered by: the
+            // gas of the two cells turns the track back and forth across
+            // that face (a track along it), which would cost sub-steps of
+            // no length until maxSubSteps. The parcel slides along the
+            // face instead: the displacement's component out through it
+            // is dropped for this sub-step (the velocity keeps its own)
+            if (facei >= 0 && facei == entryFace && lambda < 1e-9)
+            {
+                const vector n(planes.outwardNormal(celli, facei));
+                s -= (n & s)*n;
+                lambda = planes.exit(celli, x, s, facei);
+            }
+            entryFace = -1;
 
             if (facei < 0)
             {
@@ -412,6 +430,7 @@ bool Foam::DustyParcel<ParcelType>::move
                     rotate(J, kOmega*rateFactors, gas.Omega, kOmega, t);
                     U_ += dU*t*(t == h ? phi1h : phi1(t*k));
                     c = next;
+                    entryFace = facei;
                     continue;
                 }
             }
