@@ -60,7 +60,15 @@ Description
     (the same path, to round-off). The barycentric state is set directly
     from the position (locateAt) before a sub-step that reaches a boundary
     face (wall, outlet, processor patch: tracked and handed to hitFace as
-    before) and at the end of the step.
+    before) and at the end of the step. A track that would leave a cell at
+    once through the face it has just entered by (the cell-constant gas of
+    the two cells turning it back and forth across their face, a motion
+    along the face) slides along the face for that sub-step: its
+    displacement out through the face is dropped, so the step advances
+    (without it such a parcel used up maxSubSteps at no progress and was
+    lost: tests/test_stress.py, test_large_steps_courant_5). The
+    barycentric walk of non-convex cells and of cellPoint interpolation
+    does not slide.
 
 SourceFiles
     DustyParcelI.H
