@@ -10,7 +10,7 @@ Each case asserts physical invariants, not only that it ran:
   collisions at up to 3000 m/s and 10^6 rad/s gain no energy and conserve
   momentum and angular momentum;
 - the cylinder case on the frozen coarse gas field: particles of 0.1 and
-  100 um, time steps of ~100 particle response times at Courant 5, parcels
+  100 um, time steps of ~60 particle response times at Courant 5, parcels
   injected touching the wall (stagnation point and flank, in the boundary
   layer), parcels spinning at 10^6 rad/s, a dense cloud (alpha_p = 1e-2)
   with DSMC collisions. Invariants: every parcel accounted for (injected =
