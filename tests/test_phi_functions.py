@@ -57,7 +57,7 @@ def test_phi_functions_against_80_digits() -> None:
     out = subprocess.run([str(exe), *(repr(x) for x in xs)], capture_output=True, text=True, check=True).stdout
     rows = [[float(v) for v in line.split()] for line in out.splitlines()]
     assert len(rows) == len(xs)
-    worst = {"phi1": 0.0, "phi2": 0.0}
+    worst_phi1 = 0.0
     for x_in, (x, p1, p2, q1, q2) in zip(xs, rows):
         assert x == x_in
         assert (q1, q2) == (p1, p2), x  # phi12: the same values
@@ -67,6 +67,5 @@ def test_phi_functions_against_80_digits() -> None:
         allowed2 = 2.0 if x < 0.2 else 2.0 + 2.0 / x
         assert r1 <= 2.0, (x, r1)
         assert r2 <= allowed2, (x, r2)
-        worst["phi1"] = max(worst["phi1"], r1)
-        worst["phi2"] = max(worst["phi2"], r2 / allowed2)
-    assert worst["phi1"] > 0  # the comparison sees round-off, it is not vacuous
+        worst_phi1 = max(worst_phi1, r1)
+    assert worst_phi1 > 0  # the comparison sees round-off, it is not vacuous

@@ -426,12 +426,12 @@ inline bool leftForGood
     const scalar gap,
     const scalar Vn,
     const vector& V,
-    const separationRate& fb,
+    const separationRate& sr,
     const scalar Rb,
     const scalar invRb
 )
 {
-    const scalar sinkRate = fb.sinkRate;
+    const scalar sinkRate = sr.sinkRate;
     if (sinkRate <= SMALL*mag(V) || z >= Rb)
     {
         return true;
@@ -459,11 +459,11 @@ inline bool leftForGood
     // [0, 1] gives a lower bound of the centre's rise there without
     // inverse functions (short of it by about 3/40 y^5: slightly
     // conservative)
-    const scalar c = Vn*fb.invSinkRate;
+    const scalar c = Vn*sr.invSinkRate;
     const scalar sinPhiMin = Foam::sqrt(1 - sqr(c));
     const scalar y = max(sinPhiMin*cosPhi0 - c*sinPhi0, 0);
     return
-        (z - Rb*sinPhiMin)*fb.omega + Vn*(y*(1 + y*y/6)) >= 0;
+        (z - Rb*sinPhiMin)*sr.omega + Vn*(y*(1 + y*y/6)) >= 0;
 }
 
 
