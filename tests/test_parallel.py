@@ -404,6 +404,67 @@ def test_parcels_orbiting_a_corner_of_four_ranks(case_copy: Callable[[str], Path
     np.testing.assert_allclose(xa, xb, rtol=0, atol=1e-9 * 4e-3)
 
 
+def _layer_decomposition(case: Path, n: int) -> None:
+    """constant/cellDecomposition of a manual decomposition: rank 0 the six layers of
+    cells next to the cylinder's wall, the rest rank 1 (n = 2) or ranks 1 and 2 by the
+    sign of y (n = 3). The processor faces between the sixth and the seventh layer are
+    where a parcel of the large-step case below went back and forth in the serial run."""
+    from foamlib import FoamFile
+
+    run(["postProcess", "-func", "writeCellCentres", "-time", "0"], cwd=case, log="writeCellCentres")
+    c = np.asarray(FoamFile(case / "0" / "C")["internalField"], dtype=float)
+    r = np.hypot(c[:, 0], c[:, 1])
+    layers = np.unique(np.round(r[(c[:, 0] < 0) & (np.abs(c[:, 1]) < 4e-3)], 9))
+    split = 0.5 * (layers[5] + layers[6])
+    rank = np.where(r < split, 0, 1 if n == 2 else np.where(c[:, 1] > 0, 1, 2))
+    assert sorted(set(rank.tolist())) == list(range(n))
+    (case / "constant" / "cellDecomposition").write_text(
+        "FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n"
+        f"{len(rank)}\n(\n" + "\n".join(map(str, rank)) + "\n)\n"
+    )
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f'numberOfSubdomains {n};\nmethod manual;\ncoeffs {{ dataFile "cellDecomposition"; }}\n'
+    )
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_track_turned_back_across_a_processor_face(tmp_path: Path, coarse_gas_case: Path, n: int) -> None:
+    """0.1-1 um at deltaT 16 us and maxCo 5 (test_stress): the cell-constant gas of two
+    neighbouring cells turns a parcel's track back across their common face each way.
+    Serially the parcel slides along the face; with that face a processor face, it went
+    from rank to rank and back without end (the run never finished). It slides there as
+    well now: the run ends, with the serial run's counters and wall sums."""
+    from dustyfoam.dictedit import set_entries as set_dict_entries
+    from dustyfoam.foamrun import PROJECT_DIR, copy_case
+
+    cases = []
+    for name in ("serial", f"ranks{n}"):
+        case = copy_case(PROJECT_DIR / "tutorials" / CASE, tmp_path / name)
+        set_entries(case, "constant/cloudParameters", gasCase=f'"{coarse_gas_case}"', nParcels="400",
+                    cloudLength="0.02",
+                    sizeDistribution="{ type lognormal; mostProbable 5e-7; sigma 1.728; }")
+        set_dict_entries(case, "constant/cloudProperties", [("maxCo", "5")])
+        set_entries(case, "system/controlDict", endTime="6e-4", deltaT="1.6e-5", writeInterval="1e-4")
+        run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
+        cases.append(case)
+    ref, case = cases
+    serial(ref)
+    _layer_decomposition(case, n)
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    run_parallel(case, n, "dustyParcelFoam")
+    run(["reconstructPar", "-newTimes"], cwd=case, log="reconstructPar")
+    last = [t for t in P.time_dirs(ref) if float(t) > 0][-1]
+    a, b = P.read_counters(ref, last), P.read_counters(case, last)
+    assert a == b and a["lost"] == 0 and a["impacts"] > 50 and a["in_flight"] == 0, (a, b)
+    sa, sb = P.read_wall_statistics(ref, time=last), P.read_wall_statistics(case, time=last)
+    np.testing.assert_array_equal(sa.parcels, sb.parcels)
+    # 60 response times per step magnify the round-off of the re-location at a
+    # processor face: the wall sums to 1e-6 (the parcels' tolerance above)
+    for field in ("particles", "mean_dE_over_E", "mean_contacts", "energy_lost_J"):
+        np.testing.assert_allclose(getattr(sa, field), getattr(sb, field), rtol=1e-6, atol=0, err_msg=field)
+
+
 def _cell_index_table(case: Path) -> np.ndarray:
     """Rows (rank, serialCellIndex, x, y, z) that Test-serialCellIndex wrote."""
     return np.loadtxt(case / "serialCellIndex.txt", ndmin=2)

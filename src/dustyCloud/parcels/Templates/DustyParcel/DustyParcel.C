@@ -14,6 +14,7 @@ License
 #include "DustyParcel.H"
 #include "meshTools.H"
 #include "wallPolyPatch.H"
+#include "processorPolyPatch.H"
 #include "frozenGas.H"
 #include "particleShape.H"
 #include "rigidBodyRotation.H"
@@ -311,9 +312,26 @@ bool Foam::DustyParcel<ParcelType>::move
     vector x(Zero);
     label c = -1;
 
-    // The internal face through which the parcel entered cell c in this
-    // step's previous sub-step (-1: none)
+    // The face through which the parcel entered cell c in this step's
+    // previous sub-step (-1: none): an internal face, or the processor face
+    // of a parcel that has just come over from another rank (it sits on
+    // that face: particle::correctAfterParallelTransfer), so a track turned
+    // back across a processor face slides along it as across an internal
+    // face, on any number of ranks, instead of going back and forth
+    // between the ranks without end
     label entryFace = -1;
+    if
+    (
+        p.face() >= 0
+     && !mesh.isInternalFace(p.face())
+     && isA<processorPolyPatch>
+        (
+            mesh.boundaryMesh()[mesh.boundaryMesh().whichPatch(p.face())]
+        )
+    )
+    {
+        entryFace = p.face();
+    }
 
     while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
     {
@@ -441,6 +459,18 @@ bool Foam::DustyParcel<ParcelType>::move
             locateAt(planes, x, c);
             located = true;
         }
+
+        // Still on the processor face it came through, and turned back out
+        // through it: the slide above, for the barycentric track
+        if (entryFace >= 0 && p.face() == entryFace)
+        {
+            const vector n(normalised(mesh.faceAreas()[entryFace]));
+            if ((n & s) > 0)
+            {
+                s -= (n & s)*n;
+            }
+        }
+        entryFace = -1;
 
         const scalar sf0 = p.stepFraction();
         x0Valid = false;
