@@ -428,13 +428,17 @@ def _layer_decomposition(case: Path, n: int) -> None:
     )
 
 
-@pytest.mark.parametrize("n", [2, 3])
-def test_track_turned_back_across_a_processor_face(tmp_path: Path, coarse_gas_case: Path, n: int) -> None:
+@pytest.mark.parametrize("n,by_position", [(2, True), (3, True), (2, False)],
+                         ids=["2-ranks", "3-ranks", "2-ranks-barycentric"])
+def test_track_turned_back_across_a_processor_face(tmp_path: Path, coarse_gas_case: Path, n: int,
+                                                   by_position: bool) -> None:
     """0.1-1 um at deltaT 16 us and maxCo 5 (test_stress): the cell-constant gas of two
     neighbouring cells turns a parcel's track back across their common face each way.
     Serially the parcel slides along the face; with that face a processor face, it went
     from rank to rank and back without end (the run never finished). It slides there as
-    well now: the run ends, with the serial run's counters and wall sums."""
+    well now: the run ends, with the serial run's counters and wall sums. The same with
+    ``trackByPosition false`` (OpenFOAM's barycentric walk in every sub-step), where the
+    serial run itself lost the parcel before (it did not slide on that path)."""
     from dustyfoam.dictedit import set_entries as set_dict_entries
     from dustyfoam.foamrun import PROJECT_DIR, copy_case
 
@@ -445,6 +449,9 @@ def test_track_turned_back_across_a_processor_face(tmp_path: Path, coarse_gas_ca
                     cloudLength="0.02",
                     sizeDistribution="{ type lognormal; mostProbable 5e-7; sigma 1.728; }")
         set_dict_entries(case, "constant/cloudProperties", [("maxCo", "5")])
+        if not by_position:
+            props = case / "constant" / "cloudProperties"
+            props.write_text(props.read_text() + "\ntrackByPosition false;\n")
         set_entries(case, "system/controlDict", endTime="6e-4", deltaT="1.6e-5", writeInterval="1e-4")
         run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
         cases.append(case)

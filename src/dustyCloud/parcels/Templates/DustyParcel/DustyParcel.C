@@ -312,7 +312,7 @@ bool Foam::DustyParcel<ParcelType>::move
     vector x(Zero);
     label c = -1;
 
-    // The face through which the parcel entered cell c in this step's
+    // The face through which the parcel entered its cell in this step's
     // previous sub-step (-1: none): an internal face, or the processor face
     // of a parcel that has just come over from another rank (it sits on
     // that face: particle::correctAfterParallelTransfer), so a track turned
@@ -460,11 +460,17 @@ bool Foam::DustyParcel<ParcelType>::move
             located = true;
         }
 
-        // Still on the processor face it came through, and turned back out
-        // through it: the slide above, for the barycentric track
+        // Still on the face it has just crossed (or come over from another
+        // rank by), and turned back out through it: the slide above, for
+        // the barycentric track (the face's area vector points out of its
+        // owner)
         if (entryFace >= 0 && p.face() == entryFace)
         {
-            const vector n(normalised(mesh.faceAreas()[entryFace]));
+            vector n(normalised(mesh.faceAreas()[entryFace]));
+            if (mesh.faceOwner()[entryFace] != p.cell())
+            {
+                n = -n;
+            }
             if ((n & s) > 0)
             {
                 s -= (n & s)*n;
@@ -495,6 +501,12 @@ bool Foam::DustyParcel<ParcelType>::move
             // A wall interaction: the rates of before the impact are not a
             // predictor for after it
             ratesCell = -1;
+        }
+
+        // The internal face the track crossed into the next cell by
+        if (p.face() >= 0 && mesh.isInternalFace(p.face()))
+        {
+            entryFace = p.face();
         }
     }
 
