@@ -109,3 +109,64 @@ def test_a_rebuilt_solver_runs_again(tmp_path: Path, runs: list[Path], monkeypat
     assert len(runs) == 2
     S.run_scenario(s, gas, tmp_path / "runs", 40)
     assert len(runs) == 2
+
+
+def test_an_interrupted_run_continues_only_with_the_same_inputs(tmp_path: Path, runs: list[Path],
+                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run stopped before its summary (killed, the machine stopped) continues from its
+    written times (Allrun -resume) when asked again with the same record; with other
+    inputs, or after a failed continuation, it is run anew."""
+    gas = _gas(tmp_path / "gas", 940)
+    out = tmp_path / "runs"
+    s = S.Scenario("spheres", {"volumeFraction": "1e-4"}, properties=S.seed_properties(3))
+    fake = S._foam
+    calls: list[list[str]] = []
+
+    def interrupted(args: list[str], cwd: Path) -> None:
+        if args[0] == "./Allrun":
+            calls.append(args)
+            raise KeyboardInterrupt  # stopped while the solver runs
+        fake(args, cwd)
+
+    def recorded(args: list[str], cwd: Path) -> None:
+        if args[0] == "./Allrun":
+            calls.append(args)
+        fake(args, cwd)
+
+    monkeypatch.setattr(S, "_foam", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        S.run_scenario(s, gas, out, 40)
+    case = out / "spheres"
+    assert (case / S.PENDING_RECORD).is_file() and not (case / "postProcessing" / S.SCENARIO_RECORD).exists()
+
+    monkeypatch.setattr(S, "_foam", recorded)
+    S.run_scenario(s, gas, out, 40)
+    assert calls[-1] == ["./Allrun", "-resume", "-no-pictures"] and len(runs) == 1
+    assert not (case / S.PENDING_RECORD).exists()
+    assert json.loads((case / "postProcessing" / S.SCENARIO_RECORD).read_text())["parcels"] == 40
+    S.run_scenario(s, gas, out, 40)
+    assert len(calls) == 2 and len(runs) == 1  # finished: reused
+
+    # interrupted again, asked with other parcels: run anew
+    monkeypatch.setattr(S, "_foam", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        S.run_scenario(s, gas, out, 80)
+    monkeypatch.setattr(S, "_foam", recorded)
+    S.run_scenario(s, gas, out, 160)
+    assert calls[-1] == ["./Allrun", "-no-pictures"] and len(runs) == 2
+
+    # interrupted, then the continuation fails (e.g. its last time is unreadable): run anew
+    monkeypatch.setattr(S, "_foam", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        S.run_scenario(s, gas, out, 320)
+
+    def resume_fails(args: list[str], cwd: Path) -> None:
+        if args[:2] == ["./Allrun", "-resume"]:
+            calls.append(args)
+            raise RuntimeError("./Allrun -resume failed")
+        recorded(args, cwd)
+
+    monkeypatch.setattr(S, "_foam", resume_fails)
+    S.run_scenario(s, gas, out, 320)
+    assert calls[-2][:2] == ["./Allrun", "-resume"] and calls[-1] == ["./Allrun", "-no-pictures"]
+    assert len(runs) == 3

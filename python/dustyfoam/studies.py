@@ -77,6 +77,10 @@ def seed_properties(seed: int) -> dict[str, str]:
 SCENARIO_RECORD = "scenario.json"
 """File in a scenario case's postProcessing/: what it was run with (see run_scenario)."""
 
+PENDING_RECORD = "scenario.pending.json"
+"""File in a scenario case while it runs: the record it is run with (an
+interrupted run of the same record continues from its written times)."""
+
 
 def scenario_record(s: Scenario, gas: Path, parcels: int) -> dict[str, object]:
     """What a scenario's result depends on: its entries, the parcels, the gas
@@ -123,15 +127,27 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
 
     A finished case is reused only if it was run with the same record
     (``postProcessing/scenario.json``: entries, parcels, gas solution,
-    tutorial inputs and build); otherwise it is run again, saying so.
+    tutorial inputs and build); otherwise it is run again, saying so. An
+    interrupted run (killed, or the machine stopped) whose record
+    (``scenario.pending.json``) is this one continues from its last written
+    time (``Allrun -resume``: the solver itself refuses changed inputs; if
+    it fails, the case is run anew); its ``wallTime.txt`` is then that of
+    the continuation.
     """
     case = out / s.name
-    record = scenario_record(s, gas, parcels)
+    record = json.loads(json.dumps(scenario_record(s, gas, parcels)))
     if summary_complete(case):
         found = case / "postProcessing" / SCENARIO_RECORD
-        if found.is_file() and json.loads(found.read_text()) == json.loads(json.dumps(record)):
+        if found.is_file() and json.loads(found.read_text()) == record:
             return case  # done before, with these inputs
         print(f"{case}: run again: its inputs (entries, parcels, gas, tutorial or build) differ from the earlier run's")
+    pending = case / PENDING_RECORD
+    if not summary_complete(case) and pending.is_file() and json.loads(pending.read_text()) == record:
+        print(f"{case}: interrupted before: continued from its last written time")
+        try:
+            return _run(case, record, ["./Allrun", "-resume", "-no-pictures"])
+        except RuntimeError as e:
+            print(f"{case}: the continuation failed, run anew ({str(e).splitlines()[0]})")
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(
@@ -157,10 +173,17 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     if s.write_interval is not None:
         _foam(["foamDictionary", "system/controlDict", "-entry", "writeInterval", "-set",
                f"{s.write_interval}"], case)
+    pending.write_text(json.dumps(record, indent=2) + "\n")
+    return _run(case, record, ["./Allrun", "-no-pictures"])
+
+
+def _run(case: Path, record: dict[str, object], allrun: list[str]) -> Path:
+    """Run the prepared case; on success its record replaces the pending one."""
     start = time.perf_counter()
-    _foam(["./Allrun", "-no-pictures"], case)
+    _foam(allrun, case)
     (case / "postProcessing" / "wallTime.txt").write_text(f"{time.perf_counter() - start:.2f}\n")
     (case / "postProcessing" / SCENARIO_RECORD).write_text(json.dumps(record, indent=2) + "\n")
+    (case / PENDING_RECORD).unlink(missing_ok=True)
     return case
 
 
