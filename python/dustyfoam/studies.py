@@ -142,12 +142,15 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
             return case  # done before, with these inputs
         print(f"{case}: run again: its inputs (entries, parcels, gas, tutorial or build) differ from the earlier run's")
     pending = case / PENDING_RECORD
-    if not summary_complete(case) and pending.is_file() and json.loads(pending.read_text()) == record:
-        print(f"{case}: interrupted before: continued from its last written time")
-        try:
-            return _run(case, record, ["./Allrun", "-resume", "-no-pictures"])
-        except RuntimeError as e:
-            print(f"{case}: the continuation failed, run anew ({str(e).splitlines()[0]})")
+    if not summary_complete(case) and pending.is_file():
+        if json.loads(pending.read_text()) == record:
+            print(f"{case}: interrupted before: continued from its last written time")
+            try:
+                return _run(case, record, ["./Allrun", "-resume", "-no-pictures"])
+            except RuntimeError as e:
+                print(f"{case}: the continuation failed, run anew ({str(e).splitlines()[0]})")
+        else:
+            print(f"{case}: interrupted before, with other inputs: run anew")
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(
