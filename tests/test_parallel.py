@@ -200,6 +200,22 @@ def test_ranks_equal_serial(prepared: Path, serial_reference: Path, n: int, meth
 
 
 @pytest.mark.slow
+def test_cell_point_gas_on_three_ranks(coarse_gas_case: Path, tmp_path: Path) -> None:
+    """The gas interpolated to the parcel (``interpolation cellPoint``: OpenFOAM's
+    barycentric walk in every sub-step) gives the serial run's result on 3 ranks too."""
+    from dustyfoam.foamrun import PROJECT_DIR, copy_case
+
+    cases = []
+    for name in ("serial", "ranks3"):
+        case = copy_case(PROJECT_DIR / "tutorials" / CASE, tmp_path / name)
+        set_entries(case, "constant/cloudParameters", interpolation="cellPoint")
+        cases.append(prepare(case, coarse_gas_case))
+    serial(cases[0])
+    parallel(cases[1], 3, "hierarchical", (1, 3, 1))
+    assert_same_as_serial(*cases)
+
+
+@pytest.mark.slow
 def test_restart_across_rank_counts(prepared: Path, serial_reference: Path, tmp_path: Path) -> None:
     """2 ranks to 2e-4, reconstructed, continued on 3 ranks; and 3 -> serial."""
     set_entries(prepared, "system/controlDict", endTime="0.0002")
