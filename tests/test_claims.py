@@ -270,3 +270,11 @@ def test_rows_and_pictures_from_the_runs(small: tuple[C.Table, dict[str, list[st
                                    "prism": Path(cases[f"{CYL}:prism_none_1e-3"][0])},
                                   out / "panels.png", "caption", time=1.2e-4, ncols=2)
     assert png.stat().st_size > 10000
+
+
+def test_progress_line_names_the_run_and_what_is_left() -> None:
+    from dustyfoam.claims import progress_line
+
+    line = progress_line(7, 52, "ellipsoid_dsmc_1e-3_default_s2", 2073.8)
+    assert "[7/52]" in line and "ellipsoid_dsmc_1e-3_default_s2" in line
+    assert "45 to go" in line and "34.6 min" in line

@@ -51,9 +51,10 @@ import math
 import os
 import shutil
 import subprocess
+import threading
 import time
 from collections.abc import Callable, Iterable
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -718,14 +719,33 @@ def run_all(plan: Plan) -> tuple[Table, dict[str, list[str]]]:
                  for s in plan.seeds]
     samples: dict[str, dict[str, list[float]]] = {}
     cases: dict[str, list[str]] = {}
+    finished = [0]
+    lock = threading.Lock()
+    start = time.perf_counter()
+
+    def report(f: Future[tuple[str, dict[str, float], str]]) -> None:
+        """A progress line per finished run (the callbacks run in the pool's thread)."""
+        if f.exception() is None:
+            with lock:
+                finished[0] += 1
+                print(progress_line(finished[0], len(futures), Path(f.result()[2]).name,
+                                    time.perf_counter() - start), flush=True)
+
     with ProcessPoolExecutor(max_workers=plan.jobs) as pool_:
         futures = [pool_.submit(_cylinder_task, a) for a in tasks_cyl] + [pool_.submit(_rebound_task, a) for a in tasks_rb]
+        for f in futures:
+            f.add_done_callback(report)
         for f in futures:
             key, m, where = f.result()
             for k, v in m.items():
                 samples.setdefault(key, {}).setdefault(k, []).append(v)
             cases.setdefault(key, []).append(where)
     return Table(samples), cases
+
+
+def progress_line(done: int, total: int, name: str, elapsed_s: float) -> str:
+    """The line printed as each run of the plan finishes (a reused one at once)."""
+    return f"claims: [{done}/{total}] {name} done ({total - done} to go, {elapsed_s / 60:.1f} min since the start)"
 
 
 def _wanted(r: Reading) -> tuple[str, ...]:
