@@ -728,8 +728,9 @@ def run_all(plan: Plan) -> tuple[Table, dict[str, list[str]]]:
         if f.exception() is None:
             with lock:
                 finished[0] += 1
-                print(progress_line(finished[0], len(futures), Path(f.result()[2]).name,
-                                    time.perf_counter() - start), flush=True)
+                where = Path(f.result()[2])
+                name = str(where.relative_to(plan.out)) if where.is_relative_to(plan.out) else where.name
+                print(progress_line(finished[0], len(futures), name, time.perf_counter() - start), flush=True)
 
     with ProcessPoolExecutor(max_workers=plan.jobs) as pool_:
         futures = [pool_.submit(_cylinder_task, a) for a in tasks_cyl] + [pool_.submit(_rebound_task, a) for a in tasks_rb]
