@@ -211,21 +211,6 @@ public:
             return max(lambda, scalar(0));
         }
 
-        //- The unit normal of face facei out of the qualifying cell c
-        //  (zero if facei is not one of its faces)
-        vector outwardNormal(const label celli, const label facei) const
-        {
-            const label end = start_[celli + 1];
-            for (label i = start_[celli]; i < end; ++i)
-            {
-                if (face_[i] == facei)
-                {
-                    return normal_[i];
-                }
-            }
-            return Zero;
-        }
-
         //- The face of the qualifying cell c whose pyramid with the apex
         //  cc (the cell's centre) holds x: where the ray from cc through x
         //  leaves the cell. The first face if x = cc

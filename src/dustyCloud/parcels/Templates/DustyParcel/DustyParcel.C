@@ -416,8 +416,7 @@ bool Foam::DustyParcel<ParcelType>::move
             // is dropped for this sub-step (the velocity keeps its own)
             if (facei >= 0 && facei == entryFace && lambda < 1e-9)
             {
-                const vector n(planes.outwardNormal(celli, facei));
-                s -= (n & s)*n;
+                slideAlongFace(mesh, celli, facei, s);
                 lambda = planes.exit(celli, x, s, facei);
             }
             entryFace = -1;
@@ -462,19 +461,10 @@ bool Foam::DustyParcel<ParcelType>::move
 
         // Still on the face it has just crossed (or come over from another
         // rank by), and turned back out through it: the slide above, for
-        // the barycentric track (the face's area vector points out of its
-        // owner)
+        // the barycentric track
         if (entryFace >= 0 && p.face() == entryFace)
         {
-            vector n(normalised(mesh.faceAreas()[entryFace]));
-            if (mesh.faceOwner()[entryFace] != p.cell())
-            {
-                n = -n;
-            }
-            if ((n & s) > 0)
-            {
-                s -= (n & s)*n;
-            }
+            slideAlongFace(mesh, p.cell(), entryFace, s);
         }
         entryFace = -1;
 

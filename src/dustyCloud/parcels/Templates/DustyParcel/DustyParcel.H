@@ -66,9 +66,12 @@ Description
     along the face) slides along the face for that sub-step: its
     displacement out through the face is dropped, so the step advances
     (without it such a parcel used up maxSubSteps at no progress and was
-    lost: tests/test_stress.py, test_large_steps_courant_5). The
-    barycentric walk of non-convex cells and of cellPoint interpolation
-    does not slide.
+    lost: tests/test_stress.py, test_large_steps_courant_5). The same on
+    the barycentric walk (non-convex cells, cellPoint interpolation,
+    trackByPosition false), and for a parcel that has just come over from
+    another rank through a processor face (it went from rank to rank and
+    back without end: tests/test_parallel.py,
+    test_track_turned_back_across_a_processor_face).
 
 SourceFiles
     DustyParcelI.H
@@ -170,6 +173,17 @@ protected:
         (
             const Vector<label>& solutionD,
             vector& d
+        );
+
+        //- Drop the component of the displacement s out of cell celli
+        //  through its face facei, if it points out through it (the slide
+        //  along a face the track would leave by at once: see Description)
+        static inline void slideAlongFace
+        (
+            const polyMesh& mesh,
+            const label celli,
+            const label facei,
+            vector& s
         );
 
         //- The sub-step: dtRemaining, shortened so that the parcel moves at

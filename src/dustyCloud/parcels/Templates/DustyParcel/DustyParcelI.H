@@ -126,4 +126,27 @@ inline void Foam::DustyParcel<ParcelType>::constrainDirection
 }
 
 
+template<class ParcelType>
+inline void Foam::DustyParcel<ParcelType>::slideAlongFace
+(
+    const polyMesh& mesh,
+    const label celli,
+    const label facei,
+    vector& s
+)
+{
+    // The face's area vector points out of its owner
+    vector n(normalised(mesh.faceAreas()[facei]));
+    if (mesh.faceOwner()[facei] != celli)
+    {
+        n = -n;
+    }
+    const scalar ns = n & s;
+    if (ns > 0)
+    {
+        s -= ns*n;
+    }
+}
+
+
 // ************************************************************************* //
