@@ -12,6 +12,11 @@ the same block of spheres (1 and 10 um) in the free stream ahead of the bow shoc
 (c) time to locate the injected parcels, 1e4-1e6 parcels;
 (d) maximum resident memory per parcel at 1e6 parcels (minus an empty cloud).
 
+Part (a) can also run each solver with stratified (Latin hypercube) start
+positions (``--solvers ...,dusty-full-stratified,stock-stratified``): dusty
+with its cloud block's ``positionSampling stratified``, stock with the same
+kind of positions written into its ``manualInjection`` file by this script.
+
 Stock has no Delta E/E output: its ``patchPostProcessing`` cloud function
 records every parcel reaching the cylinder with its velocity before the
 rebound; with the constant restitution (U_n+ = -e U_n-, U_t+ = (1 - mu) U_t-
@@ -77,7 +82,7 @@ PHYSICS = {
 class Run:
     """One solver run and what it cost."""
 
-    solver: str  # stock | dusty-comparable | dusty-full
+    solver: str  # stock | dusty-comparable | dusty-full, each may end in -stratified
     d: float
     n: int
     dt: float
@@ -120,11 +125,16 @@ def timed(args: list[str], cwd: Path, log: Path, lib: Path | None = None) -> tup
     return ru.ru_utime + ru.ru_stime, wall, int(ru.ru_maxrss)
 
 
-def block_positions(n: int, d: float, seed: int) -> np.ndarray:
+def block_positions(n: int, d: float, seed: int, stratified: bool = False) -> np.ndarray:
+    """Uniform positions in the block; ``stratified``: a Latin hypercube (each
+    of the n slices along x and along y holds one position)."""
     rng = np.random.default_rng(seed)
     w = BLOCK_WIDTH[d]
-    x = rng.uniform(BLOCK_X0, BLOCK_X0 + BLOCK_LENGTH, n)
-    y = rng.uniform(-0.5 * w, 0.5 * w, n)
+    u = rng.uniform(0.0, 1.0, (2, n))
+    if stratified:
+        u = (np.stack([rng.permutation(n), rng.permutation(n)]) + u) / n
+    x = BLOCK_X0 + BLOCK_LENGTH * u[0]
+    y = -0.5 * w + w * u[1]
     return np.column_stack([x, y, np.zeros(n)])
 
 
@@ -172,7 +182,8 @@ def make_stock(case: Path, gas: Path, gas_time: str, r: Run, seed: int) -> None:
     foam_set(case, kp, f"{inj}.U0", f"({U_INF:g} 0 0)")
     foam_set(case, kp, "subModels.standardWallInteractionCoeffs.e", f"{E_REST:g}")
     foam_set(case, kp, "subModels.standardWallInteractionCoeffs.mu", f"{1 - MU_REST:g}")
-    write_positions(case / "constant" / "kinematicCloudPositions", block_positions(r.n, r.d, seed))
+    write_positions(case / "constant" / "kinematicCloudPositions",
+                    block_positions(r.n, r.d, seed, r.solver.endswith("-stratified")))
 
 
 _STOCK_STEP = re.compile(r"^Time = (\S+)$")
@@ -243,7 +254,7 @@ def stock_wall_bins(case: Path, d: float) -> P.WallBins:
 # --------------------------------------------------------------------------- dusty
 
 
-def make_dusty(case: Path, gas: Path, r: Run, physics: str, seed: int) -> None:
+def make_dusty(case: Path, gas: Path, r: Run, physics: str, seed: int, stratified: bool = False) -> None:
     if case.exists():
         shutil.rmtree(case)
     copy_case(DUSTY_CASE, case)
@@ -266,7 +277,8 @@ def make_dusty(case: Path, gas: Path, r: Run, physics: str, seed: int) -> None:
     coeffs = (
         f"{{ SOI 0; origin ({BLOCK_X0:g} {-0.5 * w:g} 0); length {BLOCK_LENGTH:g}; width {w:g}; "
         f"volumeFraction 1e-4; nParcels {r.n}; density {RHO_P:g}; velocity ({U_INF:g} 0 0); "
-        f"omega (0 0 0); seed {seed}; sizeDistribution {{ type fixed; d {r.d:g}; }} "
+        f"omega (0 0 0); seed {seed}; positionSampling {'stratified' if stratified else 'random'}; "
+        f"sizeDistribution {{ type fixed; d {r.d:g}; }} "
         "shapes { fractions { sphere 1; } ratioDistribution fixed; bByA 0.8; cByB 1; } }"
     )
     foam_set(case, cl, "cloudBlockCoeffs", coeffs)
@@ -321,12 +333,12 @@ class Bench:
         name = f"{tag}{solver}-d{d * 1e6:g}um-n{n}-dt{dt:g}-s{seed}"
         case = WORK / name
         r.path = str(case)
-        if solver == "stock":
+        if solver.startswith("stock"):
             make_stock(case, self.gas, self.gas_time, r, seed)
             r.cpu_s, r.wall_s, r.max_rss_kB = timed([STOCK_APP], case, case / "log.stock")
             parse_stock_log(case / "log.stock", r)
         else:
-            make_dusty(case, self.gas, r, solver.split("-")[1], seed)
+            make_dusty(case, self.gas, r, solver.split("-")[1], seed, solver.endswith("-stratified"))
             app, lib = "dustyParcelFoam", None
             if solver.endswith("-baseline"):
                 assert self.baseline is not None
@@ -343,7 +355,7 @@ class Bench:
 
     def bins(self, r: Run) -> P.WallBins:
         case = Path(r.path)
-        if r.solver == "stock":
+        if r.solver.startswith("stock"):
             return stock_wall_bins(case, r.d)
         return P.read_wall_statistics(case)
 
@@ -357,6 +369,7 @@ def l2(a: P.WallBins, ref: P.WallBins, weighting: str = "impacts") -> float:
 
 
 SOLVERS = ("stock", "dusty-comparable", "dusty-full")
+SAMPLED_SOLVERS = SOLVERS + tuple(f"{s}-stratified" for s in SOLVERS)
 
 
 def startup_cpu(b: Bench, s: str, d: float, dt: float) -> float:
@@ -367,12 +380,13 @@ def startup_cpu(b: Bench, s: str, d: float, dt: float) -> float:
 def part_a(
     b: Bench, ladder: list[int], dts: list[float], end: float, seeds: int,
     sizes: tuple[float, ...] = (10e-6, 1e-6), weighting: str = "impacts",
+    solvers: tuple[str, ...] = SOLVERS,
 ) -> dict[str, object]:
     """Each solver against its own reference (16 x max N, min dt / 4); a row's
     ``l2`` is weighted by ``weighting``, ``l2_bins`` and ``l2_impacts`` are both."""
     out: dict[str, object] = {}
     for d in sizes:
-        for s in SOLVERS:
+        for s in solvers:
             print(f"(a) {s} d = {d * 1e6:g} um", flush=True)
             t0 = startup_cpu(b, s, d, max(dts))
             ref = b.run(s, d, 16 * max(ladder), min(dts) / 4, end, seed=1000, tag="a-ref-")
@@ -545,7 +559,7 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
         target = float(next(iter(res["a"].values())).get("target", 0.02))  # type: ignore[union-attr]
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         for ax, d in zip(axes, ("10", "1")):
-            for s in SOLVERS:
+            for s in SAMPLED_SOLVERS:
                 v = res["a"].get(f"{s}/{d}")
                 if not v:
                     continue
@@ -564,7 +578,7 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
 
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         for ax, d in zip(axes, ("10", "1")):
-            for s in SOLVERS:
+            for s in SAMPLED_SOLVERS:
                 v = res["a"].get(f"{s}/{d}")
                 if not v:
                     continue
@@ -642,7 +656,14 @@ def main(argv: list[str] | None = None) -> int:
                     help="(a) the L2's bins weighted by the reference's impacts (default) or alike")
     ap.add_argument("--sizes", default="10,1", help="(a) particle diameters in um, comma list (default 10,1)")
     ap.add_argument("--ladder", help="(a) parcel numbers N, comma list (default 25,...,800 --full; 100,400 --quick)")
+    ap.add_argument("--solvers", default=",".join(SOLVERS),
+                    help=f"(a) comma list of {', '.join(SAMPLED_SOLVERS)} (default: the first three; "
+                    "-stratified: Latin hypercube start positions)")
     args = ap.parse_args(argv)
+    solvers = tuple(args.solvers.split(","))
+    bad = [s for s in solvers if s not in SAMPLED_SOLVERS]
+    if bad:
+        ap.error(f"--solvers: unknown {', '.join(bad)} (known: {', '.join(SAMPLED_SOLVERS)})")
     if not 0 < args.target < 1:
         ap.error(f"--target {args.target}: an L2 error in (0, 1)")
     if args.replot:
@@ -669,7 +690,7 @@ def main(argv: list[str] | None = None) -> int:
                   [25, 50, 100, 200, 400, 800] if full else [100, 400])
         res["a"] = part_a(
             b, ladder, [1e-6, 2.5e-7] if full else [1e-6], end, 3 if full else 1,
-            tuple(float(x) / 1e6 for x in args.sizes.split(",")), args.weighting,
+            tuple(float(x) / 1e6 for x in args.sizes.split(",")), args.weighting, solvers,
         )
         for key, v in res["a"].items():
             v["target"] = args.target  # type: ignore[index]

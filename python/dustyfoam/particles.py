@@ -61,7 +61,7 @@ def time_dirs(case: Path) -> list[str]:
 
 CLOUD_PARAMETER_KEYS = (
     "gasCase", "gasTime", "cloudLength", "cloudWidth", "volumeFraction", "nParcels",
-    "density", "sizeDistribution", "shapeFractions", "ratioDistribution", "bByA", "cByB",
+    "positionSampling", "density", "sizeDistribution", "shapeFractions", "ratioDistribution", "bByA", "cByB",
     "wallInteraction", "restitution", "rebound", "collisionModel", "apn", "apt",
     "interpolation", "binWidth", "erosionModel", "wallMaterial",
 )

@@ -80,6 +80,7 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
             this->coeffDict(), "seed", 1, allowedLabels::nonNegative()
         )
     ),
+    stratified_(false),
     size_(sizeDistribution::New(this->coeffDict().subDict("sizeDistribution"))),
     shapes_(this->coeffDict().subDict("shapes")),
     injected_(false),
@@ -112,6 +113,21 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
     {
         gasVelocity_ = false;
         U0_ = coeffs.template get<vector>("velocity");
+    }
+
+    const word sampling
+    (
+        coeffs.template getOrDefault<word>("positionSampling", "random")
+    );
+    if (sampling == "stratified")
+    {
+        stratified_ = true;
+    }
+    else if (sampling != "random")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry positionSampling: random or stratified, not "
+            << sampling << exit(FatalIOError);
     }
 
     cloud.setCutDepth(shapes_.cut());
@@ -213,7 +229,56 @@ void Foam::CloudBlockInjection<CloudType>::generate()
 
     nParticle_ = volumeFraction_*Vblock/sumVp;
 
+    if (stratified_)
+    {
+        stratify();
+    }
+
     checkSizes(maxSize);
+}
+
+
+template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::stratify()
+{
+    const fvMesh& mesh = this->owner().mesh();
+    const label n = positions_.size();
+    const boundBox& bb = globalBounds_;
+
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        scalar lo = bb.min()[d];
+        scalar span = bb.span()[d];
+        if (d == vector::X)
+        {
+            lo = origin_.x();
+            span = length_;
+        }
+        else if (d == vector::Y)
+        {
+            lo = origin_.y();
+            span = width_;
+        }
+        else if (mesh.nSolutionD() == 2)
+        {
+            continue;
+        }
+
+        // The slice of each candidate: a random permutation (Fisher-Yates)
+        // from the direction's own stream, the same on every rank
+        labelList slice(identity(n));
+        Random rnd(streamSeed(seed_, -1 - label(d), realisation_));
+        for (label i = n - 1; i > 0; --i)
+        {
+            Swap(slice[i], slice[rnd.position<label>(0, i)]);
+        }
+
+        forAll(positions_, i)
+        {
+            const scalar u = (positions_[i][d] - lo)/span;
+            positions_[i][d] = lo + span*((slice[i] + u)/n);
+        }
+    }
 }
 
 

@@ -25,7 +25,20 @@ Description
     Every candidate parcel i draws its properties from its own random
     stream (seed, i), so the cloud is the same whatever the number of ranks
     and is never re-drawn at a restart (the injection state is kept in the
-    cloud's state dictionary). Candidates are located by a walk from the
+    cloud's state dictionary).
+
+    positionSampling stratified places the same candidates by Latin
+    hypercube sampling: each of the nParcels equal slices of the block along
+    x, along y (and along z in 3D) holds exactly one candidate; which slice
+    is a random permutation per direction (streams (seed, -1 - direction)),
+    where in its slice is the candidate's own uniform draw. The positions
+    are still uniform in the block, so every mean is unbiased, but a
+    wall statistic that depends smoothly on where a parcel starts (the
+    impact angle theta on y) has a much smaller variance than with
+    independent positions; sizes, shapes and orientations are those of the
+    random sampling. A standard error computed from the parcels as if
+    independent (targetError, the wall statistics' stderr) overstates the
+    error of a stratified run; the spread over independent seeds is exact. Candidates are located by a walk from the
     previous candidate's cell (positions sorted in strips), the octree only
     as a fall-back: a few microseconds per parcel. A candidate found on no
     rank is counted as lost and reported.
@@ -45,6 +58,8 @@ Usage
         velocity        gas;            // gas | (Ux Uy Uz) [m/s]
         omega           (0 0 0);        // [rad/s]
         seed            1;
+        positionSampling random;        // optional: random (default) |
+                                        // stratified (Latin hypercube)
         sizeDistribution { type fixed; d 10e-6; }
         maxParticleSize 1e-3;           // optional [m]; default 1 % of the
                                         // mesh's smallest extent: larger
@@ -98,6 +113,11 @@ protected:
         vector U0_;
         vector omega0_;
         label seed_;
+
+        //- Positions by Latin hypercube sampling (positionSampling
+        //  stratified), independent uniform ones else
+        bool stratified_;
+
         autoPtr<sizeDistribution> size_;
         particleShapePopulation shapes_;
 
@@ -144,6 +164,10 @@ protected:
 
         //- Draw the candidates' positions and the weight nParticle
         void generate();
+
+        //- Move each candidate of positions_ into its Latin hypercube
+        //  slice of each solved direction, keeping its place in the slice
+        void stratify();
 
         //- Refuse particles larger than maxParticleSize, warn of fewer
         //  than one real particle per parcel
