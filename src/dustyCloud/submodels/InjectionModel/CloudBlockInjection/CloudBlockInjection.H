@@ -38,10 +38,12 @@ Description
     independent positions; sizes, shapes and orientations are those of the
     random sampling. A standard error computed from the parcels as if
     independent (targetError, the wall statistics' stderr) overstates the
-    error of a stratified run; the spread over independent seeds is exact. Candidates are located by a walk from the
-    previous candidate's cell (positions sorted in strips), the octree only
-    as a fall-back: a few microseconds per parcel. A candidate found on no
-    rank is counted as lost and reported.
+    error of a stratified run; the spread over independent seeds is exact.
+
+    Candidates are located by a walk from the previous candidate's cell
+    (positions sorted in strips), the octree only as a fall-back: a few
+    microseconds per parcel. A candidate found on no rank is counted as lost
+    and reported.
 
 Usage
     \verbatim
