@@ -554,30 +554,40 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     if "a" in res:
         target = float(next(iter(res["a"].values())).get("target", 0.02))  # type: ignore[union-attr]
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-        for ax, d in zip(axes, ("10", "1")):
+        sizes = [d for d in ("10", "1") if any(k.endswith(f"/{d}") for k in res["a"])]
+        colour = dict(zip(SOLVERS, ("tab:gray", "tab:green", "tab:blue")))
+
+        def style(s: str) -> dict[str, str]:
+            """A colour per physics, dashed for stratified positions."""
+            return dict(color=colour[s.removesuffix("-stratified")], ls="--" if s.endswith("-stratified") else "-")
+
+        fig, axes = plt.subplots(1, len(sizes), figsize=(5.8 * len(sizes), 4.4), squeeze=False)
+        for ax, d in zip(axes[0], sizes):
             for s in SAMPLED_SOLVERS:
                 v = res["a"].get(f"{s}/{d}")
                 if not v:
                     continue
                 for dt, mk in zip(sorted({r["dt"] for r in v["rows"]}, reverse=True), "os^"):  # type: ignore[index]
                     g = [x for x in group_rows(v["rows"]) if x["dt"] == dt]  # type: ignore[index]
-                    ax.loglog([x["cpu_s"] for x in g], [max(x["l2"], 1e-4) for x in g], mk + "-",
-                              label=f"{s}, dt {dt:g}")
-            ax.axhline(target, color="k", ls="--", lw=0.8)
+                    ax.loglog([x["cpu_s"] for x in g], [max(x["l2"], 1e-4) for x in g], marker=mk, ms=4,
+                              label=f"{s}, dt {dt:g}", **style(s))
+            ax.axhline(target, color="k", ls=":", lw=0.8)
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+            ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
             ax.set_xlabel("CPU time of the run [s] (mean over seeds)")
             ax.set_ylabel("L2 of ΔE/E(θ) vs own reference")
-            ax.set_title(f"{d} μm spheres")
-            ax.legend(fontsize=7)
+            ax.set_title(f"{d} μm spheres (dashed: stratified positions)")
+            ax.legend(fontsize=6, ncol=2)
         fig.tight_layout()
         fig.savefig(HERE / f"time_vs_error{suffix}.png", dpi=110)
         plt.close(fig)
 
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-        for ax, d in zip(axes, ("10", "1")):
+        fig, axes = plt.subplots(1, len(sizes), figsize=(5.8 * len(sizes), 4.4), squeeze=False)
+        for ax, d in zip(axes[0], sizes):
             for s in SAMPLED_SOLVERS:
                 v = res["a"].get(f"{s}/{d}")
                 if not v:
@@ -586,13 +596,13 @@ def plots(res: dict[str, dict[str, object]], suffix: str = "") -> None:
                 de = np.array(v["ref_dE"])  # type: ignore[index]
                 n = np.array(v["ref_parcels"])  # type: ignore[index]
                 ok = (n > 0) & (th <= 90)
-                ax.plot(th[ok], de[ok], "o-", ms=3, label=f"{s} (reference)")
+                ax.plot(th[ok], de[ok], marker="o", ms=3, label=f"{s} (reference)", **style(s))
             if d == "1":
                 ax.set_yscale("log")
             ax.set_xlabel("θ [deg]")
             ax.set_ylabel("ΔE/E")
             ax.set_title(f"{d} μm spheres")
-            ax.legend()
+            ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(HERE / f"reference_dE{suffix}.png", dpi=110)
         plt.close(fig)
