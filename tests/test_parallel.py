@@ -53,6 +53,7 @@ from dustyfoam.dictedit import set_values
 
 CASE = "cylinderM3/particles"
 END = "0.0004"
+SUB_STEPS = "55"  # test_max_sub_steps_across_ranks: the serial run loses some parcels
 PROPS = ("U", "omega", "orientationW", "orientationV", "halfAxes", "nParticle", "rEq",
          "shape", "nContacts", "nImpacts")
 
@@ -485,6 +486,50 @@ def test_track_turned_back_across_a_processor_face(tmp_path: Path, coarse_gas_ca
     # 60 response times per step magnify the round-off of the re-location at a
     # processor face: the wall sums to 1e-6 (the parcels' tolerance above)
     for field in ("particles", "mean_dE_over_E", "mean_contacts", "energy_lost_J"):
+        np.testing.assert_allclose(getattr(sa, field), getattr(sb, field), rtol=1e-6, atol=0, err_msg=field)
+
+
+SUB_STEP_DECOMPOSITIONS = [(2, "simple", (2, 1, 1)), (3, "hierarchical", (1, 3, 1)), (4, "hierarchical", (2, 2, 1))]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n,method,split", SUB_STEP_DECOMPOSITIONS,
+                         ids=[f"{n}-{m}-{s[0]}{s[1]}{s[2]}" for n, m, s in SUB_STEP_DECOMPOSITIONS])
+def test_max_sub_steps_across_ranks(tmp_path: Path, coarse_gas_case: Path, n: int, method: str,
+                                    split: tuple[int, int, int]) -> None:
+    """maxSubSteps bounds a parcel's sub-steps over its whole step, on any number of
+    ranks: the count travels with a parcel that crosses to another rank. Large steps
+    (16 us, maxCo 5: a sub-step per cell crossed, up to some 80 per step through the
+    cells graded towards the wall) with maxSubSteps SUB_STEPS, so that the serial run
+    loses some of the parcels (about a third). When each rank counted afresh,
+    a parcel whose step was split between ranks got the bound anew on every rank, and
+    the parallel run lost fewer parcels than the serial one (and a parcel going from
+    rank to rank without progress was never bounded). Now the counters, the lost
+    parcels among them, and the wall sums are the serial run's."""
+    from dustyfoam.dictedit import set_entries as set_dict_entries
+    from dustyfoam.foamrun import PROJECT_DIR, copy_case
+
+    cases = []
+    for name in ("serial", f"ranks{n}"):
+        case = copy_case(PROJECT_DIR / "tutorials" / CASE, tmp_path / name)
+        set_entries(case, "constant/cloudParameters", gasCase=f'"{coarse_gas_case}"', nParcels="400",
+                    cloudLength="0.02")
+        set_dict_entries(case, "constant/cloudProperties", [("maxCo", "5")])
+        props = case / "constant" / "cloudProperties"
+        props.write_text(props.read_text() + f"\nmaxSubSteps {SUB_STEPS};\n")
+        set_entries(case, "system/controlDict", endTime="6e-4", deltaT="1.6e-5", writeInterval="1e-4")
+        run(["python", "-m", "dustyfoam.particles", "import-gas", str(coarse_gas_case), "."], cwd=case)
+        cases.append(case)
+    ref, case = cases
+    serial(ref)
+    parallel(case, n, method, split)
+    last = [t for t in P.time_dirs(ref) if float(t) > 0][-1]
+    a, b = P.read_counters(ref, last), P.read_counters(case, last)
+    assert a == b and 0 < a["lost"] < a["injected"], (a, b)
+    assert "no progress after maxSubSteps" in (ref / "log.dustyParcelFoam").read_text()
+    sa, sb = P.read_wall_statistics(ref, time=last), P.read_wall_statistics(case, time=last)
+    np.testing.assert_array_equal(sa.parcels, sb.parcels)
+    for field in ("particles", "mean_dE_over_E", "energy_lost_J"):
         np.testing.assert_allclose(getattr(sa, field), getattr(sb, field), rtol=1e-6, atol=0, err_msg=field)
 
 

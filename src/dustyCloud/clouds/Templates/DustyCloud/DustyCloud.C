@@ -525,6 +525,10 @@ void Foam::DustyCloud<ParcelType>::evolve()
     for (label s = 0; s < nSteps; ++s)
     {
         const scalar h = (nSteps == 1) ? dt : dt/nSteps;
+        for (parcelType& p : *this)
+        {
+            p.subSteps() = 0;
+        }
         Cloud<ParcelType>::move(*this, td, h);
         collision_->collide(h, s, nSteps);
     }

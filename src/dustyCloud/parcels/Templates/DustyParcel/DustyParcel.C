@@ -293,8 +293,6 @@ bool Foam::DustyParcel<ParcelType>::move
     }
     bool x0Valid = true;
 
-    label nSubSteps = 0;
-
     // Inside convex cells (cellPlanes) with cell interpolation the parcel
     // is followed by its position x and cell c alone: a sub-step's track
     // x -> x + s leaves the cell where it first crosses one of the cell's
@@ -335,7 +333,7 @@ bool Foam::DustyParcel<ParcelType>::move
 
     while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
     {
-        if (++nSubSteps > maxSubSteps)
+        if (++subSteps_ > maxSubSteps)
         {
             // Never dropped silently: counted and reported by the cloud
             if (!located)

@@ -71,7 +71,13 @@ Description
     trackByPosition false), and for a parcel that has just come over from
     another rank through a processor face (it went from rank to rank and
     back without end: tests/test_parallel.py,
-    test_track_turned_back_across_a_processor_face).
+    test_track_turned_back_across_a_processor_face). maxSubSteps counts
+    the sub-steps of the parcel's whole step, also across processor
+    transfers (the count travels with the parcel), so a parallel run loses
+    the parcels the serial run loses, and a parcel that would go from rank
+    to rank without progress is lost after maxSubSteps sub-steps instead of
+    keeping the run from ending (tests/test_parallel.py,
+    test_max_sub_steps_across_ranks).
 
 SourceFiles
     DustyParcelI.H
@@ -153,6 +159,12 @@ protected:
 
         //- Wall impacts of this parcel so far
         label nImpacts_;
+
+        //- Sub-steps of the current motion so far (reset by the cloud
+        //  before each motion, carried across processor transfers, not
+        //  written): maxSubSteps bounds the whole step on any number of
+        //  ranks
+        label subSteps_;
 
 
     // Protected Member Functions
@@ -369,6 +381,7 @@ public:
             label& nContacts() { return nContacts_; }
             label nImpacts() const { return nImpacts_; }
             label& nImpacts() { return nImpacts_; }
+            label& subSteps() { return subSteps_; }
 
 
         // Tracking

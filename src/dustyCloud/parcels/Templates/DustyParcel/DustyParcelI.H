@@ -39,7 +39,8 @@ inline Foam::DustyParcel<ParcelType>::DustyParcel
     nParticle_(nParticle),
     shape_(shape),
     nContacts_(0),
-    nImpacts_(0)
+    nImpacts_(0),
+    subSteps_(0)
 {}
 
 

@@ -51,14 +51,16 @@ Foam::DustyParcel<ParcelType>::DustyParcel
     nParticle_(0),
     shape_(0),
     nContacts_(0),
-    nImpacts_(0)
+    nImpacts_(0),
+    subSteps_(0)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
             is  >> U_ >> omega_ >> orientation_ >> halfAxes_ >> rho_
-                >> rEq_ >> nParticle_ >> shape_ >> nContacts_ >> nImpacts_;
+                >> rEq_ >> nParticle_ >> shape_ >> nContacts_ >> nImpacts_
+                >> subSteps_;
         }
         else
         {
@@ -201,7 +203,8 @@ Foam::Ostream& Foam::operator<<
             << token::SPACE << p.nParticle_
             << token::SPACE << p.shape_
             << token::SPACE << p.nContacts_
-            << token::SPACE << p.nImpacts_;
+            << token::SPACE << p.nImpacts_
+            << token::SPACE << p.subSteps_;
     }
     else
     {
