@@ -147,6 +147,36 @@ def test_stratified_positions_keep_the_other_properties(block_runs: dict[str, Pa
         assert len(np.unique(a, axis=0)) > (3 if name == "shape" else N_SLICES // 2), name
 
 
+def test_stratified_positions_on_three_ranks(block_runs: dict[str, Path], tmp_path: Path) -> None:
+    """The slices' permutations are drawn alike on every rank: the stratified block
+    decomposed across y (3 ranks) starts every parcel where the serial run does (by
+    origId: the drawn properties to the bit, the positions and velocities after the
+    flight to the round-off of the re-location at processor faces)."""
+    import shutil
+
+    ref = block_runs["stratified"]
+    case = tmp_path / "ranks3"
+    shutil.copytree(ref, case, ignore=lambda d, names: [n for n in names if n.startswith(("processor", "log."))
+                                                          or (n != "0" and n[0].isdigit())])
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        "numberOfSubdomains 3;\nmethod hierarchical;\ncoeffs { n (1 3 1); order xyz; }\n")
+    env = dict(os.environ, PWD=str(case), FOAM_MPIRUN_FLAGS="--oversubscribe")
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    r = subprocess.run(["mpirun", "--oversubscribe", "-np", "3", "dustyParcelFoam", "-parallel"], cwd=case,
+                       env=env, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    run(["reconstructPar", "-newTimes"], cwd=case, log="reconstructPar")
+    def by_id(c: Path, name: str) -> np.ndarray:
+        return lagrangian(c, WRITE, name)[np.argsort(lagrangian(c, WRITE, "origId"))]
+
+    assert len(by_id(case, "origId")) == N_SLICES
+    for name in ("d", "halfAxes", "shape", "orientationV", "orientationW"):
+        np.testing.assert_array_equal(by_id(ref, name), by_id(case, name), err_msg=name)
+    np.testing.assert_allclose(by_id(ref, "positions"), by_id(case, "positions"), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(by_id(ref, "U"), by_id(case, "U"), rtol=1e-9, atol=1e-9)
+
+
 def test_bad_position_sampling_is_refused(case_copy: Callable[[str], Path], coarse_gas_case: Path) -> None:
     case = prepare(case_copy(CASE), coarse_gas_case, 10, "sobol", 1, LENGTH, WIDTH, WRITE, WRITE)
     r = subprocess.run(["dustyParcelFoam"], cwd=case, env=dict(os.environ, PWD=str(case)),
