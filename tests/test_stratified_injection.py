@@ -167,6 +167,7 @@ def test_stratified_positions_on_three_ranks(block_runs: dict[str, Path], tmp_pa
                        env=env, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     run(["reconstructPar", "-newTimes"], cwd=case, log="reconstructPar")
+
     def by_id(c: Path, name: str) -> np.ndarray:
         return lagrangian(c, WRITE, name)[np.argsort(lagrangian(c, WRITE, "origId"))]
 
