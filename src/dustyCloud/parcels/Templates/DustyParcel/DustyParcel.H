@@ -298,7 +298,7 @@ public:
         (
             ParcelType,
             " (Ux Uy Uz) (omegax omegay omegaz) (qw qx qy qz)"
-          + " (a b c) rho rEq nParticle shape nContacts nImpacts"
+          + " (a b c) rho rEq nParticle shape nContacts nImpacts subSteps"
         );
 
 
