@@ -97,16 +97,23 @@ def test_cell_point_interpolation_close_to_cell_values(cylinder: Path, tmp_path:
     assert b.parcels.sum() == pytest.approx(a.parcels.sum(), rel=0.03)
 
 
-def test_restart_equals_uninterrupted_run(cylinder: Path, tmp_path: Path) -> None:
-    set_cloud(cylinder, shapeFractions="{ prism 1; }")
+@pytest.mark.parametrize("sampling", ["random", "stratified"])
+def test_restart_equals_uninterrupted_run(cylinder: Path, tmp_path: Path, sampling: str) -> None:
+    """Stopped at 1e-4, in the middle of the cloud's entry (until ~1.85e-4), and
+    continued to 3e-4: the wall sums and the parcels' fields of the uninterrupted run,
+    also with stratified start positions (the parcels still to enter keep their
+    slices at the restart)."""
+    set_cloud(cylinder, shapeFractions="{ prism 1; }", positionSampling=sampling)
     run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "3e-4"], cwd=cylinder)
     restart = tmp_path / "restart"
     shutil.copytree(cylinder, restart)
     run(["./Allrun", "-no-pictures"], cwd=cylinder)
 
-    # the same run stopped at 2e-4, then continued from its last time
-    run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "2e-4"], cwd=restart)
+    # the same run stopped at 1e-4, then continued from its last time
+    run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "1e-4"], cwd=restart)
     run(["./Allrun", "-no-pictures"], cwd=restart)
+    entered = P.read_counters(restart, "0.0001")["injected"]
+    assert 0 < entered < 1500, entered  # stopped while the cloud enters
     run(["foamDictionary", "system/controlDict", "-entry", "endTime", "-set", "3e-4"], cwd=restart)
     run(["dustyParcelFoam"], cwd=restart, log="dustyParcelFoam.restart")
 
