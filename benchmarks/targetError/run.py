@@ -8,11 +8,19 @@ standard error of the per-bin mean Delta E_p/E_p up to theta = 60 deg is at most
 ``--target``), against fixed-N runs of one pass: N equal to the parcels the
 targeted run needed (what a user who knew N would run) and the tutorial's default
 N = 4000 (a guess). For each run: parcels, time steps, CPU and wall time, and the
-error it reached, recomputed here from the wall statistics' CSV.
+error it reached, recomputed here from the wall statistics' CSV (the per-parcel
+standard error).
+
+``--stratified-per M`` adds a targeted run with stratified start positions
+(``positionSampling stratified``) of M parcels per realisation, judged by the
+scatter of its realisations (``errorEstimate realisations``, ``minRealisations
+4``): its error is the one the function reports (the per-parcel one of the CSV
+overstates it). ``--shapes`` sets the population (default: spheres and prisms).
 
 Usage::
 
-    . etc/bashrc && python benchmarks/targetError/run.py [--target 0.02] [--per 500]
+    . etc/bashrc && python benchmarks/targetError/run.py [--target 0.02] [--per 500] \\
+        [--stratified-per 100] [--shapes "{ sphere 1; }"]
 
 Runs go to ``build/bench-targetError/``; the table is printed and written to
 ``benchmarks/targetError/results.json``. Serial runs.
@@ -47,21 +55,24 @@ BLOCK = """
         quantity        mean_dE_over_E;
         thetaMax        {theta};
         relative        {target};
-        maxRealisations 200;
+        maxRealisations 200;{extra}
     }}
 """
 
 
-def prepare(name: str, gas: Path, n: int, target: float | None) -> Path:
+def prepare(name: str, gas: Path, n: int, target: float | None, shapes: str,
+            stratified: bool = False) -> Path:
     case = copy_case(CASE, WORK / name)
     set_values(case, "constant/cloudParameters", gasCase=f'"{gas}"', nParcels=str(n),
-               shapeFractions="{ sphere 0.5; prism 0.5; }")
+               shapeFractions=shapes, positionSampling="stratified" if stratified else "random")
     set_values(case, "system/controlDict", endTime="0.5", writeInterval="0.5")
     if target is not None:
         path = case / "constant" / "cloudProperties"
         text = path.read_text()
         i = text.index("cloudFunctions\n{") + len("cloudFunctions\n{")
-        path.write_text(text[:i] + BLOCK.format(theta=THETA_MAX, target=target) + text[i:])
+        extra = ("\n        errorEstimate   realisations;\n        minRealisations 4;"
+                 if stratified else "")
+        path.write_text(text[:i] + BLOCK.format(theta=THETA_MAX, target=target, extra=extra) + text[i:])
     run(["python", "-m", "dustyfoam.particles", "import-gas", str(gas), "."], cwd=case)
     return case
 
@@ -75,10 +86,12 @@ def solve(case: Path) -> dict[str, float]:
     wall = time.perf_counter() - start
     steps = int(re.search(r"Time steps run: (\d+)", proc.stdout).group(1))  # type: ignore[union-attr]
     summary = json.loads((case / "postProcessing" / "particleSummary.json").read_text())
+    report = case / "postProcessing" / "targetError.json"
+    reported = json.loads(report.read_text())["relative_error"] if report.exists() else float("nan")
     return {"parcels": summary["injected"], "steps": steps, "wall_s": wall,
             "cpu_s": after.children_user + after.children_system
             - before.children_user - before.children_system,
-            "error": reached_error(case)}
+            "error": reached_error(case), "reported": reported}
 
 
 def reached_error(case: Path) -> float:
@@ -94,25 +107,32 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--target", type=float, default=0.02)
     parser.add_argument("--per", type=int, default=500, help="parcels per realisation")
+    parser.add_argument("--stratified-per", type=int, default=0,
+                        help="parcels per realisation of a stratified run judged over realisations (0: none)")
+    parser.add_argument("--shapes", default="{ sphere 0.5; prism 0.5; }", help="shapeFractions")
     args = parser.parse_args()
     check_environment()
     gas = ensure_gas_case("coarse")
 
-    rows = {"targetError": solve(prepare("targeted", gas, args.per, args.target))}
+    rows = {"targetError": solve(prepare("targeted", gas, args.per, args.target, args.shapes))}
     n = int(rows["targetError"]["parcels"])
-    rows[f"fixed N = {n}"] = solve(prepare("fixed-same", gas, n, None))
-    rows["fixed N = 4000"] = solve(prepare("fixed-default", gas, 4000, None))
+    rows[f"fixed N = {n}"] = solve(prepare("fixed-same", gas, n, None, args.shapes))
+    rows["fixed N = 4000"] = solve(prepare("fixed-default", gas, 4000, None, args.shapes))
+    if args.stratified_per:
+        rows[f"targetError, stratified, {args.stratified_per} per realisation"] = solve(
+            prepare("targeted-stratified", gas, args.stratified_per, args.target, args.shapes, True))
 
     print(f"\ntarget {args.target} (largest relative s.e. of mean dE/E, theta <= {THETA_MAX:g} deg),"
-          f" {args.per} parcels per realisation, {os.cpu_count()} cores,"
+          f" shapes {args.shapes}, {args.per} parcels per realisation, {os.cpu_count()} cores,"
           f" load {os.getloadavg()[0]:.1f}\n")
-    print("| run | parcels | time steps | CPU [s] | wall [s] | error reached |")
-    print("|---|---:|---:|---:|---:|---:|")
+    print("| run | parcels | time steps | CPU [s] | wall [s] | error reached (per parcel) | error reported |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
     for name, r in rows.items():
         print(f"| {name} | {r['parcels']:.0f} | {r['steps']:.0f} | {r['cpu_s']:.1f} |"
-              f" {r['wall_s']:.1f} | {r['error']:.4f} |")
+              f" {r['wall_s']:.1f} | {r['error']:.4f} | {r['reported']:.4f} |")
     (HERE / "results.json").write_text(json.dumps(
-        {"target": args.target, "per": args.per, "theta_max_deg": THETA_MAX, "runs": rows,
+        {"target": args.target, "per": args.per, "stratified_per": args.stratified_per,
+         "shapes": args.shapes, "theta_max_deg": THETA_MAX, "runs": rows,
          "cores": os.cpu_count(), "load": os.getloadavg()[0]}, indent=2) + "\n")
 
 

@@ -222,6 +222,38 @@ Foam::scalar Foam::wallStatistics::maxRelativeError
 }
 
 
+Foam::scalarList Foam::wallStatistics::energyLossSums
+(
+    const scalar thetaMax,
+    label& nBins
+) const
+{
+    nBins = 0;
+    while
+    (
+        nBins < bins_.nBins() && bins_.thetaMax(nBins) <= thetaMax + SMALL
+    )
+    {
+        ++nBins;
+    }
+
+    scalarList out(2*nBins*bins_.patches().size(), Zero);
+    forAll(bins_.patches(), slot)
+    {
+        scalarList s(sums_[slot]);
+        Pstream::listCombineGather(s, plusEqOp<scalar>());
+        Pstream::listCombineScatter(s);
+        for (label bin = 0; bin < nBins; ++bin)
+        {
+            const label j = 2*(slot*nBins + bin);
+            out[j] = s[bin*NSUMS + W];
+            out[j + 1] = s[bin*NSUMS + WDE];
+        }
+    }
+    return out;
+}
+
+
 void Foam::wallStatistics::write(const Time& runTime) const
 {
     forAll(bins_.patches(), slot)

@@ -144,6 +144,13 @@ public:
         //  impacts (collective)
         scalar maxRelativeError(const scalar thetaMax, label& worstBin) const;
 
+        //- The bins of every patch up to thetaMax [deg], in the order of
+        //  maxRelativeError (patch by patch), as pairs of sums over all
+        //  ranks: the weight W and the weighted Delta E_p/E_p of each,
+        //  (W_0 S_0 W_1 S_1 ...); nBins is set to the bins per patch
+        //  (collective)
+        scalarList energyLossSums(const scalar thetaMax, label& nBins) const;
+
         //- Record one impact of a parcel at x: outward wall normal nw, the
         //  wall model's record r (per particle) and the parcel's weight w
         void record

@@ -37,6 +37,17 @@ Foam::TargetError<CloudType>::TargetError
             dict, "maxRealisations", 100, allowedLabels::above(1, true)
         )
     ),
+    byRealisations_(false),
+    minRealisations_
+    (
+        readCheckedOrDefault
+        (
+            dict, "minRealisations", 4, allowedLabels::above(2, true)
+        )
+    ),
+    previousSums_(),
+    realisationSums_(),
+    parcelError_(GREAT),
     realisations_(0),
     error_(GREAT),
     reached_(false),
@@ -50,6 +61,25 @@ Foam::TargetError<CloudType>::TargetError
             << "entry quantity " << quantity << " unknown; allowed:"
             << " mean_dE_over_E (the wall statistics' mean Delta E_p/E_p"
             << " per theta bin)" << exit(FatalIOError);
+    }
+
+    const word estimate(dict.getOrDefault<word>("errorEstimate", "parcels"));
+    if (estimate == "realisations")
+    {
+        byRealisations_ = true;
+    }
+    else if (estimate != "parcels")
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry errorEstimate: parcels or realisations, not "
+            << estimate << exit(FatalIOError);
+    }
+    if (byRealisations_ && minRealisations_ > maxRealisations_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry minRealisations " << minRealisations_ << " is above"
+            << " maxRealisations " << maxRealisations_
+            << exit(FatalIOError);
     }
 }
 
@@ -84,6 +114,51 @@ Foam::TargetError<CloudType>::statistics() const
 }
 
 
+template<class CloudType>
+Foam::scalar Foam::TargetError<CloudType>::realisationError
+(
+    const label nBins,
+    label& worstBin
+) const
+{
+    worstBin = -1;
+    const label K = realisationSums_.size();
+    if (K < max(minRealisations_, 2) || previousSums_.empty())
+    {
+        return GREAT;
+    }
+
+    scalar worst = 0;
+    const label n = previousSums_.size()/2;
+    for (label j = 0; j < n; ++j)
+    {
+        scalar Wt = 0, St = 0;
+        for (const scalarList& r : realisationSums_)
+        {
+            Wt += r[2*j];
+            St += r[2*j + 1];
+        }
+        scalar err = GREAT;
+        if (Wt > 0 && mag(St) > VSMALL*Wt)
+        {
+            const scalar R = St/Wt;
+            scalar d2 = 0;
+            for (const scalarList& r : realisationSums_)
+            {
+                d2 += sqr(r[2*j + 1] - R*r[2*j]);
+            }
+            err = sqrt(K/(K - 1.0)*d2)/Wt/mag(R);
+        }
+        if (err > worst || worstBin < 0)
+        {
+            worst = err;
+            worstBin = nBins > 0 ? j % nBins : -1;
+        }
+    }
+    return worst;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -97,6 +172,9 @@ void Foam::TargetError<CloudType>::postEvolve()
         Pstream::scatter(error_);
         Pstream::scatter(reached_);
         Pstream::scatter(capped_);
+        Pstream::scatter(parcelError_);
+        Pstream::scatter(previousSums_);
+        Pstream::scatter(realisationSums_);
         synced_ = true;
     }
     if (reached_ || capped_ || !this->owner().finished())
@@ -106,14 +184,43 @@ void Foam::TargetError<CloudType>::postEvolve()
 
     ++realisations_;
     label bin = -1;
-    error_ = stats.maxRelativeError(thetaMax_, bin);
+    parcelError_ = stats.maxRelativeError(thetaMax_, bin);
+    error_ = parcelError_;
+
+    // This realisation's own sums
+    label nBins = 0;
+    const scalarList sums(stats.energyLossSums(thetaMax_, nBins));
+    scalarList own(sums);
+    if (previousSums_.size() == sums.size())
+    {
+        forAll(own, i)
+        {
+            own[i] -= previousSums_[i];
+        }
+    }
+    previousSums_ = sums;
+    realisationSums_.append(own);
+
+    if (byRealisations_)
+    {
+        error_ = realisationError(nBins, bin);
+    }
 
     Info<< this->name() << ": realisation " << realisations_
         << " done, largest relative standard error of mean_dE_over_E up to"
-        << " theta " << thetaMax_ << " deg: ";
+        << " theta " << thetaMax_ << " deg";
+    if (byRealisations_)
+    {
+        Info<< " (over the realisations)";
+    }
+    Info<< ": ";
     if (error_ < GREAT)
     {
         Info<< error_;
+    }
+    else if (byRealisations_ && realisations_ < minRealisations_)
+    {
+        Info<< "unknown before " << minRealisations_ << " realisations";
     }
     else
     {
@@ -123,6 +230,10 @@ void Foam::TargetError<CloudType>::postEvolve()
     {
         Info<< " (bin " << stats.bins().thetaMin(bin) << "-"
             << stats.bins().thetaMax(bin) << " deg)";
+    }
+    if (byRealisations_)
+    {
+        Info<< ", per parcel " << parcelError_;
     }
     Info<< ", target " << relative_ << endl;
 
@@ -175,6 +286,17 @@ void Foam::TargetError<CloudType>::write()
     json.add("theta_max_deg", thetaMax_);
     json.add("target_relative_error", relative_);
     json.add("relative_error", error_ < GREAT ? error_ : -1);
+    json.add
+    (
+        "error_estimate",
+        string(byRealisations_ ? "realisations" : "parcels")
+    );
+    json.add
+    (
+        "relative_error_parcels",
+        parcelError_ < GREAT ? parcelError_ : -1
+    );
+    json.add("min_realisations", minRealisations_);
     json.add("realisations", realisations_);
     json.add("max_realisations", maxRealisations_);
     json.add("reached", reached_);
@@ -195,6 +317,9 @@ void Foam::TargetError<CloudType>::writeState
     dict.add("error", error_);
     dict.add("reached", reached_);
     dict.add("capped", capped_);
+    dict.add("parcelError", parcelError_);
+    dict.add("previousSums", previousSums_);
+    dict.add("realisationSums", realisationSums_);
 }
 
 
@@ -205,6 +330,23 @@ void Foam::TargetError<CloudType>::readState(const dictionary& dict)
     error_ = dict.get<scalar>("error");
     reached_ = dict.get<bool>("reached");
     capped_ = dict.get<bool>("capped");
+    parcelError_ = dict.getOrDefault<scalar>("parcelError", error_);
+    previousSums_ =
+        dict.getOrDefault<scalarList>("previousSums", scalarList());
+    realisationSums_ =
+        dict.getOrDefault<List<scalarList>>
+        (
+            "realisationSums", List<scalarList>()
+        );
+    if (byRealisations_ && realisationSums_.size() != realisations_)
+    {
+        FatalIOErrorInFunction(dict)
+            << this->name() << ": errorEstimate realisations, but the state"
+            << " holds the sums of " << realisationSums_.size() << " of the "
+            << realisations_ << " realisations done (a run without them?):"
+            << " the realisations' scatter is not known; start anew"
+            << exit(FatalIOError);
+    }
 }
 
 

@@ -30,6 +30,23 @@ Description
     and numbers it k nParcels + i, so the statistics of k realisations are
     those of one cloud of k nParcels parcels injected in k passes.
 
+    errorEstimate chooses the standard error:
+    - parcels (default): that of the wall statistics, from the scatter of
+      the impacts as if independent;
+    - realisations: from the scatter of the realisations' own per-bin
+      means, the ratio estimator over K independent realisations,
+      \f[
+          \sigma^2(\hat R) = \frac{K}{K - 1}
+              \frac{\sum_k (S_k - \hat R W_k)^2}{(\sum_k W_k)^2},
+          \qquad \hat R = \frac{\sum_k S_k}{\sum_k W_k}
+      \f]
+      (W_k, S_k: realisation k's weight and weighted Delta E_p/E_p in the
+      bin), judged from minRealisations on. It is right also where the
+      parcels of a realisation are not independent: with stratified start
+      positions (cloudBlock/patchInflow positionSampling stratified) the
+      per-parcel error overstates the true one several-fold, so the
+      target is reached with fewer parcels. Both errors are written.
+
 Usage
     \verbatim
     cloudFunctions
@@ -42,6 +59,10 @@ Usage
             thetaMax        60;             // [deg], bins up to it
             relative        0.02;           // relative standard error
             maxRealisations 100;            // cap
+            errorEstimate   parcels;        // optional: parcels |
+                                            // realisations
+            minRealisations 4;              // optional (realisations):
+                                            // judged from these on, >= 2
         }
     }
     \endverbatim
@@ -81,6 +102,19 @@ class TargetError
         const scalar relative_;
         const label maxRealisations_;
 
+        //- The error from the realisations' scatter (errorEstimate
+        //  realisations), not the parcels'
+        bool byRealisations_;
+        label minRealisations_;
+
+        //- The sums of energyLossSums at the end of the last realisation,
+        //  and each realisation's own (their differences)
+        scalarList previousSums_;
+        List<scalarList> realisationSums_;
+
+        //- The per-parcel error after the last completed realisation
+        scalar parcelError_;
+
         //- Realisations completed
         label realisations_;
 
@@ -98,6 +132,10 @@ class TargetError
     // Private Member Functions
 
         const wallStatistics& statistics() const;
+
+        //- The largest relative standard error over the bins from the
+        //  realisations' scatter (GREAT while unknown), and that bin
+        scalar realisationError(const label nBins, label& worstBin) const;
 
 
 public:

@@ -38,7 +38,8 @@ Description
     independent positions; sizes, shapes and orientations are those of the
     random sampling. A standard error computed from the parcels as if
     independent (targetError, the wall statistics' stderr) overstates the
-    error of a stratified run; the spread over independent seeds is exact.
+    error of a stratified run; the spread over independent seeds, or over
+    targetError's realisations (errorEstimate realisations), is exact.
 
     Candidates are located by a walk from the previous candidate's cell
     (positions sorted in strips), the octree only as a fall-back: a few
