@@ -16,6 +16,9 @@ standard error).
 scatter of its realisations (``errorEstimate realisations``, ``minRealisations
 4``): its error is the one the function reports (the per-parcel one of the CSV
 overstates it). ``--shapes`` sets the population (default: spheres and prisms).
+``--check-seeds K`` repeats that stratified run with K other seeds and reports
+the spread of its per-bin means over the seeds (the error it really has, an
+independent check of the one it reported).
 
 Usage::
 
@@ -32,6 +35,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import time
 from pathlib import Path
@@ -41,6 +45,7 @@ import numpy as np
 from dustyfoam.dictedit import set_values
 from dustyfoam.foamrun import PROJECT_DIR, check_environment, copy_case, run
 from dustyfoam.gascase import ensure_gas_case
+from dustyfoam.studies import seed_properties
 
 HERE = Path(__file__).resolve().parent
 WORK = PROJECT_DIR / "build" / "bench-targetError"
@@ -61,10 +66,13 @@ BLOCK = """
 
 
 def prepare(name: str, gas: Path, n: int, target: float | None, shapes: str,
-            stratified: bool = False) -> Path:
+            stratified: bool = False, seed: int = 1) -> Path:
+    if (WORK / name).exists():
+        shutil.rmtree(WORK / name)
     case = copy_case(CASE, WORK / name)
     set_values(case, "constant/cloudParameters", gasCase=f'"{gas}"', nParcels=str(n),
                shapeFractions=shapes, positionSampling="stratified" if stratified else "random")
+    set_values(case, "constant/cloudProperties", **seed_properties(seed))
     set_values(case, "system/controlDict", endTime="0.5", writeInterval="0.5")
     if target is not None:
         path = case / "constant" / "cloudProperties"
@@ -94,13 +102,18 @@ def solve(case: Path) -> dict[str, float]:
             "error": reached_error(case), "reported": reported}
 
 
-def reached_error(case: Path) -> float:
+def last_bins(case: Path) -> np.ndarray:
+    """The wall statistics' CSV of the last time, the bins up to THETA_MAX."""
     times = [p for p in case.iterdir() if p.is_dir() and p.name.replace(".", "").isdigit()]
     last = max(times, key=lambda p: float(p.name)).name
     data = np.genfromtxt(case / "postProcessing" / "wallStatistics" / last / "cylinder.csv",
                          delimiter=",", names=True)
-    rows = data["theta_max_deg"] <= THETA_MAX + 1e-9
-    return float(np.max(data["stderr_dE_over_E"][rows] / np.abs(data["mean_dE_over_E"][rows])))
+    return data[data["theta_max_deg"] <= THETA_MAX + 1e-9]
+
+
+def reached_error(case: Path) -> float:
+    data = last_bins(case)
+    return float(np.max(data["stderr_dE_over_E"] / np.abs(data["mean_dE_over_E"])))
 
 
 def main() -> None:
@@ -110,6 +123,8 @@ def main() -> None:
     parser.add_argument("--stratified-per", type=int, default=0,
                         help="parcels per realisation of a stratified run judged over realisations (0: none)")
     parser.add_argument("--shapes", default="{ sphere 0.5; prism 0.5; }", help="shapeFractions")
+    parser.add_argument("--check-seeds", type=int, default=0,
+                        help="repeat the stratified run with this many other seeds: its real error")
     args = parser.parse_args()
     check_environment()
     gas = ensure_gas_case("coarse")
@@ -118,9 +133,19 @@ def main() -> None:
     n = int(rows["targetError"]["parcels"])
     rows[f"fixed N = {n}"] = solve(prepare("fixed-same", gas, n, None, args.shapes))
     rows["fixed N = 4000"] = solve(prepare("fixed-default", gas, 4000, None, args.shapes))
+    spread = float("nan")
     if args.stratified_per:
-        rows[f"targetError, stratified, {args.stratified_per} per realisation"] = solve(
-            prepare("targeted-stratified", gas, args.stratified_per, args.target, args.shapes, True))
+        name = f"targetError, stratified, {args.stratified_per} per realisation"
+        rows[name] = solve(prepare("targeted-stratified", gas, args.stratified_per, args.target, args.shapes, True))
+        means = []
+        for seed in range(2, 2 + args.check_seeds):
+            case = prepare(f"targeted-stratified-s{seed}", gas, args.stratified_per, args.target, args.shapes,
+                           True, seed)
+            solve(case)
+            means.append(last_bins(case)["mean_dE_over_E"])
+        if means:
+            m = np.array(means)
+            spread = float(np.max(m.std(axis=0, ddof=1) / np.abs(m.mean(axis=0))))
 
     print(f"\ntarget {args.target} (largest relative s.e. of mean dE/E, theta <= {THETA_MAX:g} deg),"
           f" shapes {args.shapes}, {args.per} parcels per realisation, {os.cpu_count()} cores,"
@@ -130,8 +155,12 @@ def main() -> None:
     for name, r in rows.items():
         print(f"| {name} | {r['parcels']:.0f} | {r['steps']:.0f} | {r['cpu_s']:.1f} |"
               f" {r['wall_s']:.1f} | {r['error']:.4f} | {r['reported']:.4f} |")
+    if args.check_seeds:
+        print(f"\nthe stratified run over {args.check_seeds} other seeds: largest relative standard"
+              f" deviation of its per-bin means {spread:.4f} (the error of one such run; target {args.target})")
     (HERE / "results.json").write_text(json.dumps(
         {"target": args.target, "per": args.per, "stratified_per": args.stratified_per,
+         "check_seeds": args.check_seeds, "seed_spread": spread,
          "shapes": args.shapes, "theta_max_deg": THETA_MAX, "runs": rows,
          "cores": os.cpu_count(), "load": os.getloadavg()[0]}, indent=2) + "\n")
 
