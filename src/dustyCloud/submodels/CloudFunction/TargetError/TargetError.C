@@ -331,13 +331,10 @@ void Foam::TargetError<CloudType>::readState(const dictionary& dict)
     reached_ = dict.get<bool>("reached");
     capped_ = dict.get<bool>("capped");
     parcelError_ = dict.getOrDefault<scalar>("parcelError", error_);
-    previousSums_ =
-        dict.getOrDefault<scalarList>("previousSums", scalarList());
-    realisationSums_ =
-        dict.getOrDefault<List<scalarList>>
-        (
-            "realisationSums", List<scalarList>()
-        );
+    previousSums_.clear();
+    realisationSums_.clear();
+    dict.readIfPresent("previousSums", previousSums_);
+    dict.readIfPresent("realisationSums", realisationSums_);
     if (byRealisations_ && realisationSums_.size() != realisations_)
     {
         FatalIOErrorInFunction(dict)
