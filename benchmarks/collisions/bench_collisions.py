@@ -19,6 +19,11 @@ dsmc`` and ``none``:
 With ``--subcells S`` the partners come from subcells of about S parcels
 (``dsmcCoeffs/subcellParcels``), which adds the parcels' positions.
 
+One collision step per time step (``dsmcCoeffs/maxCourant 0``): the cost of
+the collisions themselves. ``--max-courant C`` divides the steps as a case with
+that entry does (the particle tutorial's 0.25, the default of the entry): each
+collision step also moves the whole cloud, which ``diff ns`` then includes.
+
 Usage::
 
     benchmarks/collisions/bench_collisions.py [--quick] [--subcells 2]
@@ -52,7 +57,8 @@ def foam(args: list[str], cwd: Path) -> str:
 
 
 def make_case(
-    work: Path, n: int, ppc: int, steps: int, collisions: str, subcells: float = 0
+    work: Path, n: int, ppc: int, steps: int, collisions: str, subcells: float = 0,
+    max_courant: float = 0,
 ) -> Path:
     case = work / f"n{n}_k{ppc}_{collisions}"
     shutil.copytree(CASE, case, ignore=shutil.ignore_patterns("log.*", "postProcessing"))
@@ -74,6 +80,7 @@ def make_case(
     foam(["foamDictionary", cp, "-entry", "maxwellianBoxCoeffs/parcelsPerCell", "-add", str(ppc)], case)
     foam(["foamDictionary", cp, "-entry", "dsmcCoeffs/writeGranularTemperature", "-set", "false"], case)
     foam(["foamDictionary", cp, "-entry", "dsmcCoeffs/subcellParcels", "-set", f"{subcells}"], case)
+    foam(["foamDictionary", cp, "-entry", "dsmcCoeffs/maxCourant", "-add", f"{max_courant:g}"], case)
     foam(["foamDictionary", cp, "-entry", "collisionModel", "-set", collisions], case)
     foam(["blockMesh"], case)
     (case / "0").mkdir(exist_ok=True)
@@ -97,6 +104,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer, smaller configurations")
     ap.add_argument("--subcells", type=float, default=0, help="parcels per subcell (0: none)")
+    ap.add_argument("--max-courant", type=float, default=0,
+                    help="dsmcCoeffs/maxCourant (0, the default here: one collision step per time step)")
     args = ap.parse_args()
 
     ppcs = [10, 50, 200]
@@ -109,7 +118,7 @@ def main() -> int:
                 n = max(2, round(math.sqrt(total / ppc)))
                 nparcels = n * n * ppc
                 steps = max(10, min(200, round(2e6 / nparcels)))
-                cpu_on, ns, coll = run(make_case(work, n, ppc, steps, "dsmc", args.subcells))
+                cpu_on, ns, coll = run(make_case(work, n, ppc, steps, "dsmc", args.subcells, args.max_courant))
                 cpu_off, _, _ = run(make_case(work, n, ppc, steps, "none"))
                 diff = 1e9 * (cpu_on - cpu_off) / (nparcels * steps)
                 rows.append((nparcels, ppc, n * n, steps, coll, ns, diff, cpu_off, cpu_on))
@@ -120,7 +129,7 @@ def main() -> int:
 
     print()
     print(f"{datetime.date.today().isoformat()}, 2 cores (shared), one rank, "
-          f"OpenFOAM v1912 Debian, Opt build, subcellParcels {args.subcells:g}")
+          f"OpenFOAM v1912 Debian, Opt build, subcellParcels {args.subcells:g}, maxCourant {args.max_courant:g}")
     print()
     print("| parcels | per cell | cells | steps | collisions per parcel-step "
           "| dsmc ns per parcel-step | CPU difference ns per parcel-step "
