@@ -10,6 +10,7 @@ so these tests count the runs without running the cloud.
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -139,9 +140,16 @@ def test_an_interrupted_run_continues_only_with_the_same_inputs(tmp_path: Path, 
     case = out / "spheres"
     assert (case / S.PENDING_RECORD).is_file() and not (case / "postProcessing" / S.SCENARIO_RECORD).exists()
 
+    # the interrupted attempt ran 100 s (its solver log last changed then)
+    started = json.loads((case / S.WALL_TIME_PENDING).read_text())["started"]
+    (case / "log.dustyParcelFoam").write_text("Time = 1e-05\n")
+    os.utime(case / "log.dustyParcelFoam", (started + 100, started + 100))
+
     monkeypatch.setattr(S, "_foam", recorded)
     S.run_scenario(s, gas, out, 40)
     assert calls[-1] == ["./Allrun", "-resume", "-no-pictures"] and len(runs) == 1
+    wall = float((case / "postProcessing" / "wallTime.txt").read_text())
+    assert 100 <= wall < 150 and not (case / S.WALL_TIME_PENDING).exists()  # both attempts
     assert not (case / S.PENDING_RECORD).exists()
     assert json.loads((case / "postProcessing" / S.SCENARIO_RECORD).read_text())["parcels"] == 40
     S.run_scenario(s, gas, out, 40)

@@ -131,8 +131,9 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     interrupted run (killed, or the machine stopped) whose record
     (``scenario.pending.json``) is this one continues from its last written
     time (``Allrun -resume``: the solver itself refuses changed inputs; if
-    it fails, the case is run anew); its ``wallTime.txt`` is then that of
-    the continuation.
+    it fails, the case is run anew); its ``wallTime.txt`` then adds the
+    interrupted attempts' time (each from its start to the last change of
+    its solver log, see ``WALL_TIME_PENDING``) to the continuation's.
     """
     case = out / s.name
     record = json.loads(json.dumps(scenario_record(s, gas, parcels)))
@@ -180,11 +181,33 @@ def run_scenario(s: Scenario, gas: Path, out: Path, parcels: int) -> Path:
     return _run(case, record, ["./Allrun", "-no-pictures"])
 
 
+WALL_TIME_PENDING = "wallTime.pending.json"
+"""File in a case while it runs: the wall time of its earlier, interrupted
+attempts (``before_s``) and when this attempt started (``started``, seconds
+since the epoch)."""
+
+
+def _time_before(case: Path) -> float:
+    """The wall time of the case's interrupted attempts: the recorded ones, and
+    the last from its start to the last change of its solver log."""
+    pending = case / WALL_TIME_PENDING
+    if not pending.is_file():
+        return 0.0
+    data = json.loads(pending.read_text())
+    log = case / "log.dustyParcelFoam"
+    last = log.stat().st_mtime if log.is_file() else data["started"]
+    return float(data["before_s"]) + max(0.0, last - float(data["started"]))
+
+
 def _run(case: Path, record: dict[str, object], allrun: list[str]) -> Path:
-    """Run the prepared case; on success its record replaces the pending one."""
+    """Run the prepared case; on success its record replaces the pending one.
+    A continuation's wall time adds that of the interrupted attempts."""
+    before = _time_before(case) if "-resume" in allrun else 0.0
+    (case / WALL_TIME_PENDING).write_text(json.dumps({"before_s": before, "started": time.time()}) + "\n")
     start = time.perf_counter()
     _foam(allrun, case)
-    (case / "postProcessing" / "wallTime.txt").write_text(f"{time.perf_counter() - start:.2f}\n")
+    (case / "postProcessing" / "wallTime.txt").write_text(f"{before + time.perf_counter() - start:.2f}\n")
+    (case / WALL_TIME_PENDING).unlink(missing_ok=True)
     (case / "postProcessing" / SCENARIO_RECORD).write_text(json.dumps(record, indent=2) + "\n")
     (case / PENDING_RECORD).unlink(missing_ok=True)
     return case
