@@ -203,6 +203,32 @@ Type Foam::readCheckedOrDefault
 }
 
 
+Foam::word Foam::readCheckedOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed
+)
+{
+    const word v = dict.getOrDefault<word>(key, deflt);
+    if (!allowed.found(v))
+    {
+        OStringStream os;
+        forAll(allowed, i)
+        {
+            os  << (i == 0 ? "" : (i + 1 == allowed.size() ? " or " : ", "))
+                << allowed[i];
+        }
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' = " << v << " in " << dict.name()
+            << " not allowed: " << os.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+
 // * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * * * //
 
 namespace Foam

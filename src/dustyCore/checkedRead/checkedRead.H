@@ -26,7 +26,9 @@ Description
     \endverbatim
 
     checkInRange checks a value already read or derived from entries;
-    allowedScalars and allowedLabels name the two kinds.
+    allowedScalars and allowedLabels name the two kinds. A word entry with
+    a few allowed values (readCheckedOrDefault with a wordList) stops
+    another value the same way, naming the allowed words.
 
 SourceFiles
     checkedRead.C
@@ -39,6 +41,7 @@ SourceFiles
 #include "dictionary.H"
 #include "scalar.H"
 #include "label.H"
+#include "wordList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -147,6 +150,15 @@ Type readCheckedOrDefault
     const word& key,
     const typename allowedRange<Type>::value_type deflt,
     const allowedRange<Type>& allowed
+);
+
+//- Read the word entry key of dict (deflt if absent), one of allowed
+word readCheckedOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed
 );
 
 

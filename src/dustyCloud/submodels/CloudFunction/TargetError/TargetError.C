@@ -63,17 +63,11 @@ Foam::TargetError<CloudType>::TargetError
             << " per theta bin)" << exit(FatalIOError);
     }
 
-    const word estimate(dict.getOrDefault<word>("errorEstimate", "parcels"));
-    if (estimate == "realisations")
-    {
-        byRealisations_ = true;
-    }
-    else if (estimate != "parcels")
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry errorEstimate: parcels or realisations, not "
-            << estimate << exit(FatalIOError);
-    }
+    byRealisations_ =
+        readCheckedOrDefault
+        (
+            dict, "errorEstimate", "parcels", {"parcels", "realisations"}
+        ) == "realisations";
     if (byRealisations_ && minRealisations_ > maxRealisations_)
     {
         FatalIOErrorInFunction(dict)

@@ -115,20 +115,11 @@ Foam::CloudBlockInjection<CloudType>::CloudBlockInjection
         U0_ = coeffs.template get<vector>("velocity");
     }
 
-    const word sampling
-    (
-        coeffs.template getOrDefault<word>("positionSampling", "random")
-    );
-    if (sampling == "stratified")
-    {
-        stratified_ = true;
-    }
-    else if (sampling != "random")
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry positionSampling: random or stratified, not "
-            << sampling << exit(FatalIOError);
-    }
+    stratified_ =
+        readCheckedOrDefault
+        (
+            coeffs, "positionSampling", "random", {"random", "stratified"}
+        ) == "stratified";
 
     cloud.setCutDepth(shapes_.cut());
 
