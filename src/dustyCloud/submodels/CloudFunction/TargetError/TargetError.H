@@ -44,8 +44,9 @@ Description
       bin), judged from minRealisations on. It is right also where the
       parcels of a realisation are not independent: with stratified start
       positions (cloudBlock/patchInflow positionSampling stratified) the
-      per-parcel error overstates the true one several-fold, so the
-      target is reached with fewer parcels. Both errors are written.
+      per-parcel error overstates the true one (2.2-fold for 10 um spheres
+      on the cylinder, little for a shape mixture), so the target is
+      reached with fewer parcels. Both errors are written.
 
 Usage
     \verbatim
