@@ -300,3 +300,23 @@ def test_stratified_restart_continues_the_realisations(stratified: Path, case_co
     for key in ("realisations", "relative_error", "relative_error_parcels", "reached", "time"):
         assert a[key] == b[key], key
     np.testing.assert_array_equal(bins(stratified), bins(cut))
+
+
+def test_stratified_realisations_on_three_ranks(stratified: Path, case_copy: Callable[[str], Path],
+                                                coarse_gas_case: Path) -> None:
+    """The realisations' sums are over all ranks: on 3 ranks the run stops after the
+    same realisations with the serial run's errors and wall statistics."""
+    case = spheres(case_copy(CASE), coarse_gas_case, "stratified")
+    add_target_error(case, relative=SPHERES_TARGET, errorEstimate="realisations", minRealisations="4")
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        "numberOfSubdomains 3;\nmethod hierarchical;\ncoeffs { n (1 3 1); order xyz; }\n")
+    run(["decomposePar", "-force"], cwd=case, log="decomposePar")
+    env = dict(os.environ, PWD=str(case), FOAM_MPIRUN_FLAGS="--oversubscribe")
+    proc = subprocess.run(["mpirun", "--oversubscribe", "-np", "3", "dustyParcelFoam", "-parallel"], cwd=case,
+                          env=env, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    a, b = report(stratified), report(case)
+    assert a["realisations"] == b["realisations"] and b["reached"]
+    for key in ("relative_error", "relative_error_parcels"):
+        assert b[key] == pytest.approx(a[key], rel=1e-9), key
