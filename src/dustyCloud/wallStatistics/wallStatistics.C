@@ -163,6 +163,15 @@ void Foam::wallStatistics::readState(const dictionary& dict)
 }
 
 
+Foam::scalarList Foam::wallStatistics::totalSums(const label slot) const
+{
+    scalarList s(sums_[slot]);
+    Pstream::listCombineGather(s, plusEqOp<scalar>());
+    Pstream::listCombineScatter(s);
+    return s;
+}
+
+
 void Foam::wallStatistics::meanEnergyLoss
 (
     const scalar* b,
@@ -188,9 +197,7 @@ Foam::scalar Foam::wallStatistics::maxRelativeError
     worstBin = -1;
     forAll(bins_.patches(), slot)
     {
-        scalarList s(sums_[slot]);
-        Pstream::listCombineGather(s, plusEqOp<scalar>());
-        Pstream::listCombineScatter(s);
+        const scalarList s(totalSums(slot));
 
         for (label bin = 0; bin < bins_.nBins(); ++bin)
         {
@@ -240,9 +247,7 @@ Foam::scalarList Foam::wallStatistics::energyLossSums
     scalarList out(2*nBins*bins_.patches().size(), Zero);
     forAll(bins_.patches(), slot)
     {
-        scalarList s(sums_[slot]);
-        Pstream::listCombineGather(s, plusEqOp<scalar>());
-        Pstream::listCombineScatter(s);
+        const scalarList s(totalSums(slot));
         for (label bin = 0; bin < nBins; ++bin)
         {
             const label j = 2*(slot*nBins + bin);

@@ -113,6 +113,10 @@ private:
 
     // Private Member Functions
 
+        //- The sums of patch slot over all ranks, on every rank
+        //  (collective)
+        scalarList totalSums(const label slot) const;
+
         //- The mean of Delta E_p/E_p per particle of a bin's sums b (with
         //  impacts) and its standard error
         static void meanEnergyLoss(const scalar* b, scalar& mean, scalar& se);

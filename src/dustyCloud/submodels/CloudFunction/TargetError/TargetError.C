@@ -45,7 +45,6 @@ Foam::TargetError<CloudType>::TargetError
             dict, "minRealisations", 4, allowedLabels::above(2, true)
         )
     ),
-    previousSums_(),
     realisationSums_(),
     parcelError_(GREAT),
     realisations_(0),
@@ -117,13 +116,13 @@ Foam::scalar Foam::TargetError<CloudType>::realisationError
 {
     worstBin = -1;
     const label K = realisationSums_.size();
-    if (K < max(minRealisations_, 2) || previousSums_.empty())
+    if (K < max(minRealisations_, 2))
     {
         return GREAT;
     }
 
     scalar worst = 0;
-    const label n = previousSums_.size()/2;
+    const label n = realisationSums_[0].size()/2;
     for (label j = 0; j < n; ++j)
     {
         scalar Wt = 0, St = 0;
@@ -167,7 +166,6 @@ void Foam::TargetError<CloudType>::postEvolve()
         Pstream::scatter(reached_);
         Pstream::scatter(capped_);
         Pstream::scatter(parcelError_);
-        Pstream::scatter(previousSums_);
         Pstream::scatter(realisationSums_);
         synced_ = true;
     }
@@ -181,22 +179,20 @@ void Foam::TargetError<CloudType>::postEvolve()
     parcelError_ = stats.maxRelativeError(thetaMax_, bin);
     error_ = parcelError_;
 
-    // This realisation's own sums
-    label nBins = 0;
-    const scalarList sums(stats.energyLossSums(thetaMax_, nBins));
-    scalarList own(sums);
-    if (previousSums_.size() == sums.size())
-    {
-        forAll(own, i)
-        {
-            own[i] -= previousSums_[i];
-        }
-    }
-    previousSums_ = sums;
-    realisationSums_.append(own);
-
     if (byRealisations_)
     {
+        // This realisation's own sums: the cumulative ones less the
+        // earlier realisations'
+        label nBins = 0;
+        scalarList own(stats.energyLossSums(thetaMax_, nBins));
+        for (const scalarList& r : realisationSums_)
+        {
+            forAll(own, i)
+            {
+                own[i] -= r[i];
+            }
+        }
+        realisationSums_.append(own);
         error_ = realisationError(nBins, bin);
     }
 
@@ -312,8 +308,10 @@ void Foam::TargetError<CloudType>::writeState
     dict.add("reached", reached_);
     dict.add("capped", capped_);
     dict.add("parcelError", parcelError_);
-    dict.add("previousSums", previousSums_);
-    dict.add("realisationSums", realisationSums_);
+    if (byRealisations_)
+    {
+        dict.add("realisationSums", realisationSums_);
+    }
 }
 
 
@@ -325,9 +323,7 @@ void Foam::TargetError<CloudType>::readState(const dictionary& dict)
     reached_ = dict.get<bool>("reached");
     capped_ = dict.get<bool>("capped");
     parcelError_ = dict.getOrDefault<scalar>("parcelError", error_);
-    previousSums_.clear();
     realisationSums_.clear();
-    dict.readIfPresent("previousSums", previousSums_);
     dict.readIfPresent("realisationSums", realisationSums_);
     if (byRealisations_ && realisationSums_.size() != realisations_)
     {

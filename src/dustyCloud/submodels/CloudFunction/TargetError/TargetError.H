@@ -108,9 +108,8 @@ class TargetError
         bool byRealisations_;
         label minRealisations_;
 
-        //- The sums of energyLossSums at the end of the last realisation,
-        //  and each realisation's own (their differences)
-        scalarList previousSums_;
+        //- Each realisation's own sums of energyLossSums (errorEstimate
+        //  realisations): the differences of the cumulative ones
         List<scalarList> realisationSums_;
 
         //- The per-parcel error after the last completed realisation

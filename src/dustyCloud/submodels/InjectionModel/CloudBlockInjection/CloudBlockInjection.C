@@ -162,6 +162,32 @@ Foam::label Foam::CloudBlockInjection<CloudType>::findCell
 
 
 template<class CloudType>
+void Foam::CloudBlockInjection<CloudType>::blockExtent
+(
+    const direction d,
+    scalar& lo,
+    scalar& span
+) const
+{
+    if (d == vector::X)
+    {
+        lo = origin_.x();
+        span = length_;
+    }
+    else if (d == vector::Y)
+    {
+        lo = origin_.y();
+        span = width_;
+    }
+    else
+    {
+        lo = globalBounds_.min()[d];
+        span = globalBounds_.span()[d];
+    }
+}
+
+
+template<class CloudType>
 void Foam::CloudBlockInjection<CloudType>::drawCandidate
 (
     const label i,
@@ -176,17 +202,21 @@ void Foam::CloudBlockInjection<CloudType>::drawCandidate
     // The global bounds: a candidate is the same on every rank
     const boundBox& bb = globalBounds_;
 
+    // The stream's first draw places the candidate in y, the second in x
+    // (the order GCC gave the arguments of the point constructor that did
+    // this before: kept, so the clouds stay those of earlier versions)
     Random rnd(streamSeed(seed_, i, realisation_));
-    x = point
-    (
-        origin_.x() + length_*rnd.sample01<scalar>(),
-        origin_.y() + width_*rnd.sample01<scalar>(),
-        0.5*(bb.min().z() + bb.max().z())
-    );
+    scalar lo, span;
+    blockExtent(vector::Y, lo, span);
+    x.y() = lo + span*rnd.sample01<scalar>();
+    blockExtent(vector::X, lo, span);
+    x.x() = lo + span*rnd.sample01<scalar>();
+    x.z() = 0.5*(bb.min().z() + bb.max().z());
     const scalar zRand = rnd.sample01<scalar>();
     if (mesh.nSolutionD() != 2)
     {
-        x.z() = bb.min().z() + bb.span().z()*zRand;
+        blockExtent(vector::Z, lo, span);
+        x.z() = lo + span*zRand;
     }
 
     const particleShape::shapeType type = shapes_.sampleType(rnd);
@@ -234,26 +264,15 @@ void Foam::CloudBlockInjection<CloudType>::stratify()
 {
     const fvMesh& mesh = this->owner().mesh();
     const label n = positions_.size();
-    const boundBox& bb = globalBounds_;
 
     for (direction d = 0; d < vector::nComponents; ++d)
     {
-        scalar lo = bb.min()[d];
-        scalar span = bb.span()[d];
-        if (d == vector::X)
-        {
-            lo = origin_.x();
-            span = length_;
-        }
-        else if (d == vector::Y)
-        {
-            lo = origin_.y();
-            span = width_;
-        }
-        else if (mesh.nSolutionD() == 2)
+        if (d == vector::Z && mesh.nSolutionD() == 2)
         {
             continue;
         }
+        scalar lo, span;
+        blockExtent(d, lo, span);
 
         // The slice of each candidate: a random permutation (Fisher-Yates)
         // from the direction's own stream, the same on every rank

@@ -155,6 +155,10 @@ protected:
         //  -1 if not in this rank's mesh
         label findCell(const point& x, const label seedCell) const;
 
+        //- The block's lower end lo and extent span along direction d
+        //  (origin and length, width; along z the mesh's global bounds)
+        void blockExtent(const direction d, scalar& lo, scalar& span) const;
+
         //- Draw candidate i from its own random stream (seed, i)
         void drawCandidate
         (
