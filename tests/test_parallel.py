@@ -201,6 +201,31 @@ def test_ranks_equal_serial(prepared: Path, serial_reference: Path, n: int, meth
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("n", [3, 4])
+def test_every_cell_on_a_random_rank(prepared: Path, serial_reference: Path, n: int) -> None:
+    """A manual decomposition that puts each cell on a random rank: nearly every face is a
+    processor face, so a parcel changes rank at almost every cell it enters (and the
+    ranks' processor patches are many and unlike). Still the serial result."""
+    from foamlib import FoamFile
+
+    n_cells = int(np.max(np.asarray(FoamFile(prepared / "constant" / "polyMesh" / "owner")[None]))) + 1
+    rank = np.random.default_rng(7 + n).integers(0, n, n_cells)
+    assert sorted(set(rank.tolist())) == list(range(n))
+    (prepared / "constant" / "cellDecomposition").write_text(
+        "FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n"
+        f"{n_cells}\n(\n" + "\n".join(map(str, rank)) + "\n)\n"
+    )
+    (prepared / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f'numberOfSubdomains {n};\nmethod manual;\ncoeffs {{ dataFile "cellDecomposition"; }}\n'
+    )
+    run(["decomposePar", "-force"], cwd=prepared, log="decomposePar")
+    run_parallel(prepared, n, "dustyParcelFoam")
+    run(["reconstructPar", "-newTimes"], cwd=prepared, log="reconstructPar")
+    assert_same_as_serial(serial_reference, prepared)
+
+
+@pytest.mark.slow
 def test_cell_point_gas_on_three_ranks(coarse_gas_case: Path, tmp_path: Path) -> None:
     """The gas interpolated to the parcel (``interpolation cellPoint``: OpenFOAM's
     barycentric walk in every sub-step) gives the serial run's result on 3 ranks too."""
