@@ -58,6 +58,22 @@ def test_unknown_level_stops_allrun(case_copy) -> None:
     assert "unknown mesh level 'superfine'" in proc.stderr
 
 
+def test_iteration_cap_fails_allrun(case_copy) -> None:
+    """A run stopped by the iteration cap, not by the steady-state monitor: the summary
+    says converged: false, and Allrun fails with the change it stopped at (it used to
+    exit 0, leaving the verdict to the particle case's import)."""
+    case = case_copy(GAS)
+    for entry, value in (("endTime", "30"), ("writeInterval", "10")):
+        subprocess.run(["foamDictionary", "system/controlDict", "-entry", entry, "-set", value], cwd=case,
+                       check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun", "-level", "xcoarse"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0, proc.stdout[-2000:]
+    assert "NOT converged: stopped by the iteration cap after 30 iterations" in proc.stderr, proc.stderr[-2000:]
+    assert "orders short of the stop" in proc.stderr
+    s = summary(case)
+    assert s["converged"] is False and s["iterations"] == 30
+
+
 # --- the steady coarse solution (run once per session, cached by input hash)
 
 

@@ -532,6 +532,35 @@ def _log_facts(log: Path, time: float) -> tuple[int, float, float, bool]:
     return steps, clock, cpu, "steady state reached" in text
 
 
+def _last_change(case: Path) -> tuple[float, float] | None:
+    """(largest change of rho, rhoU, rhoE per iteration, orders still missing) of the
+    stop criterion's last line (postProcessing/steadyState/<start>/solutionChange.dat)."""
+    files = sorted((case / "postProcessing" / STEADY_MONITOR).glob("*/solutionChange.dat"),
+                   key=lambda f: float(f.parent.name))
+    for f in reversed(files):
+        rows = [line.split() for line in f.read_text().splitlines() if line.strip() and not line.startswith("#")]
+        if rows:
+            try:
+                return max(float(v) for v in rows[-1][1:4]), float(rows[-1][4])
+            except (ValueError, IndexError):
+                return None
+    return None
+
+
+def not_converged_message(case: Path, summary: GasSummary) -> str:
+    """What a run stopped by the iteration cap tells its user."""
+    change = _last_change(case)
+    where = (
+        f" with the change per iteration at {change[0]:.2g}, {change[1]:.2f} orders short of the stop"
+        if change is not None else ""
+    )
+    return (
+        f"{case.name}: NOT converged: stopped by the iteration cap after {summary.iterations} iterations"
+        f"{where} (postProcessing/{STEADY_MONITOR}); the field at time {summary.time} is not a steady state, "
+        "and particle cases refuse it (import-gas --allow-unconverged takes it anyway)"
+    )
+
+
 def write_summary(case: Path, time: str | None = None) -> GasSummary:
     summary = summarize(case, time)
     out = case / "postProcessing" / "gasSummary.json"
@@ -670,6 +699,8 @@ def main(argv: list[str] | None = None) -> None:
         else:
             s = write_summary(case, args.time)
             print(json.dumps(asdict(s), indent=2))
+            if not s.converged:
+                sys.exit(f"dustyfoam.gas summary: error: {not_converged_message(case, s)}")
     except (CaseParameterError, GasCaseError, MeshError, KeyError) as err:
         sys.exit(f"dustyfoam.gas {args.step}: error: {err}")
 
