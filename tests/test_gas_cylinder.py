@@ -74,6 +74,23 @@ def test_iteration_cap_fails_allrun(case_copy) -> None:
     assert s["converged"] is False and s["iterations"] == 30
 
 
+@pytest.mark.slow
+def test_stalled_run_ends_early(case_copy) -> None:
+    """M 4.5 on coarse does not converge (the bow shock's cells at the outlet flicker
+    in a limit cycle; the gas README, "Other free streams"): the run ends as stalled
+    after steadyStall iterations without 0.1 orders of progress, not at the cap of
+    40 000, and Allrun fails saying so."""
+    case = case_copy(GAS)
+    subprocess.run(["foamDictionary", "constant/caseParameters", "-entry", "Uinf", "-set", "850"], cwd=case,
+                   check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode != 0, proc.stdout[-2000:]
+    assert "NOT converged: ended as stalled" in proc.stderr, proc.stderr[-2000:]
+    s = summary(case)
+    assert s["converged"] is False and 3000 <= s["iterations"] <= 3100
+    assert "NOT steady: stalled at iteration" in (case / "log.dustyCentralFoam").read_text()
+
+
 # --- the steady coarse solution (run once per session, cached by input hash)
 
 

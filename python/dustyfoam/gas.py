@@ -554,8 +554,14 @@ def not_converged_message(case: Path, summary: GasSummary) -> str:
         f" with the change per iteration at {change[0]:.2g}, {change[1]:.2f} orders short of the stop"
         if change is not None else ""
     )
+    log = solver_log(case)
+    stalled = log.is_file() and "NOT steady: stalled" in log.read_text()
+    how = (
+        "ended as stalled (no 0.1 orders gained over the last steadyStall iterations)" if stalled
+        else "stopped by the iteration cap"
+    )
     return (
-        f"{case.name}: NOT converged: stopped by the iteration cap after {summary.iterations} iterations"
+        f"{case.name}: NOT converged: {how} after {summary.iterations} iterations"
         f"{where} (postProcessing/{STEADY_MONITOR}); the field at time {summary.time} is not a steady state, "
         "and particle cases refuse it (import-gas --allow-unconverged takes it anyway)"
     )

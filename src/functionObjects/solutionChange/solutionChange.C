@@ -188,6 +188,10 @@ Foam::functionObjects::solutionChange::solutionChange
     window_(1),
     progressInterval_(1),
     nStartUp_(0),
+    stallIterations_(0),
+    stallOrders_(0.1),
+    stallMissing_(0),
+    stallIteration_(-1),
     firstIteration_(-1),
     lastProgress_(-1),
     stopped_(false)
@@ -242,6 +246,22 @@ bool Foam::functionObjects::solutionChange::read(const dictionary& dict)
         )
       : window_;
     nStartUp_ = label(dict.getOrDefault<scalar>("nStartUp", window_));
+    stallIterations_ =
+        dict.found("stallIterations")
+      ? label
+        (
+            readChecked
+            (
+                dict, "stallIterations",
+                allowedScalars::above(scalar(window_), true)
+            )
+        )
+      : 0;
+    stallOrders_ =
+        dict.found("stallOrders")
+      ? readChecked(dict, "stallOrders", allowedScalars::positive())
+      : scalar(0.1);
+    stallIteration_ = -1;
 
     monitorNames_.clear();
     monitorObjects_.clear();
@@ -373,6 +393,15 @@ void Foam::functionObjects::solutionChange::progressLine
 }
 
 
+void Foam::functionObjects::solutionChange::endRun()
+{
+    stopped_ = true;
+    Time& runTime = const_cast<Time&>(time_);
+    runTime.writeAndEnd();
+    runTime.run();   // end() of the function objects
+}
+
+
 bool Foam::functionObjects::solutionChange::execute()
 {
     if (stopped_)
@@ -486,10 +515,40 @@ bool Foam::functionObjects::solutionChange::execute()
             << " tolerance over " << window_ << " iterations" << nl
             << "    Stopping calculation" << nl << endl;
 
-        stopped_ = true;
-        Time& runTime = const_cast<Time&>(time_);
-        runTime.writeAndEnd();
-        runTime.run();   // end() of the function objects
+        endRun();
+        return true;
+    }
+
+    // Progress: the orders missing have fallen by stallOrders since the
+    // last progress, or the run stalls
+    if (stallIterations_ > 0)
+    {
+        // (once the change criterion is met the monitors decide: no stall)
+        if
+        (
+            stallIteration_ < 0
+         || missing <= stallMissing_ - stallOrders_
+         || missing <= 0
+        )
+        {
+            stallMissing_ = missing;
+            stallIteration_ = iteration;
+        }
+        else if
+        (
+            iteration >= nStartUp_
+         && iteration - stallIteration_ >= stallIterations_
+        )
+        {
+            progressLine(iteration, change, missing, values);
+            Info<< type() << ' ' << name() << ": NOT steady: stalled at"
+                << " iteration " << iteration << ": the orders missing ("
+                << max(missing, scalar(0)) << " of " << orders_ << ") have"
+                << " not fallen by " << stallOrders_ << " in the last "
+                << stallIterations_ << " iterations (entry stallIterations)"
+                << nl << "    Stopping calculation" << nl << endl;
+            endRun();
+        }
     }
 
     return true;

@@ -39,6 +39,16 @@ Description
       the last \c window iterations (every sample of the window, so a limit
       cycle larger than the tolerance never passes).
 
+    With \c stallIterations set, a run that is getting nowhere ends early:
+    once the orders still missing have not fallen by \c stallOrders within
+    the last \c stallIterations iterations (counted from this run's start,
+    after \c nStartUp; not once the change criterion is met, where the
+    monitors decide), it writes, logs "NOT steady: stalled" and ends, so
+    that a limit cycle is reported in minutes instead of at the iteration
+    cap. A converging run gains 0.1 orders within at most 1 000 iterations
+    on every level measured (explicit xcoarse the slowest); a stalled one
+    (a captured shock's limit cycle) none after its first 30.
+
     Every \c progressInterval iterations it logs one line with the change
     of each field, the monitored values, and an estimate of the iterations
     left: the larger of the orders still missing divided by the rate at
@@ -74,6 +84,8 @@ Usage
         window          500;       // iterations
         progressInterval 500;      // iterations
         nStartUp        200;       // iterations before a stop is allowed
+        stallIterations 3000;      // optional: end a run that stalls
+        stallOrders     0.1;       // ... gaining less than this over them
         monitors
         {
             drag
@@ -93,6 +105,8 @@ Usage
         window           | iterations of the monitor window, > 0 | yes     |
         progressInterval | iterations between progress lines    | no       | window
         nStartUp         | iterations before a stop is allowed  | no       | window
+        stallIterations  | end a stalled run after this many, >= window | no | off
+        stallOrders      | gain that is not a stall, > 0        | no       | 0.1
         monitors         | functionObject, result, tolerance    | no       | none
     \endtable
 
@@ -145,6 +159,18 @@ class solutionChange
         //- Iterations before a stop is allowed
         label nStartUp_;
 
+        //- Iterations without a gain of stallOrders that end the run as
+        //  stalled (0: never)
+        label stallIterations_;
+
+        //- The gain in orders that is progress
+        scalar stallOrders_;
+
+        //- Orders missing when progress was last made, and the iteration
+        //  (-1: not yet measured in this run)
+        scalar stallMissing_;
+        label stallIteration_;
+
         //- Monitored results: names, function objects, entries, tolerances
         wordList monitorNames_;
         wordList monitorObjects_;
@@ -171,6 +197,9 @@ class solutionChange
 
 
     // Private Member Functions
+
+        //- Write, log and end the run (steady or stalled)
+        void endRun();
 
         //- Relative L2 change of a field of type Type; false if not there
         template<class Type>
