@@ -548,7 +548,7 @@ def _last_change(case: Path) -> tuple[float, float] | None:
 
 
 def not_converged_message(case: Path, summary: GasSummary) -> str:
-    """What a run stopped by the iteration cap tells its user."""
+    """What a run that ended without the steady state (stalled, or at the iteration cap) tells its user."""
     change = _last_change(case)
     where = (
         f" with the change per iteration at {change[0]:.2g}, {change[1]:.2f} orders short of the stop"

@@ -231,7 +231,7 @@ def _run_entry(level: str, parallel: bool, cold: bool, tutorial: Path, case: Pat
             shutil.rmtree(failed)
         scratch.rename(failed)
         tail = "\n".join(output.splitlines()[-30:])
-        stopped = (scratch / "postProcessing" / "gasSummary.json").is_file()  # summary written: ran to the cap
+        stopped = (scratch / "postProcessing" / "gasSummary.json").is_file()  # summary written: ran to its end
         why = "did not converge (stalled or stopped by the iteration cap)" if ok or stopped else "failed"
         raise RuntimeError(f"gas case {level} {why}; kept in {failed}:\n{tail}")
     if case.exists():  # an unconverged leftover of an older session (never a converged entry)
