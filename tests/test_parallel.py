@@ -70,6 +70,19 @@ def decompose_dict(case: Path, n: int, method: str, split: tuple[int, int, int])
     )
 
 
+def manual_decomposition(case: Path, rank: np.ndarray, n: int) -> None:
+    """A manual decomposition of the case: cell i on rank[i] (every one of the n ranks used)."""
+    assert sorted(set(rank.tolist())) == list(range(n))
+    (case / "constant" / "cellDecomposition").write_text(
+        "FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n"
+        f"{len(rank)}\n(\n" + "\n".join(map(str, rank)) + "\n)\n"
+    )
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f'numberOfSubdomains {n};\nmethod manual;\ncoeffs {{ dataFile "cellDecomposition"; }}\n'
+    )
+
+
 def _no_results(folder: str, names: list[str]) -> list[str]:
     """copytree filter: no time directories, processors, logs or postProcessing."""
     def is_time(n: str) -> bool:
@@ -209,16 +222,7 @@ def test_every_cell_on_a_random_rank(prepared: Path, serial_reference: Path, n: 
     from foamlib import FoamFile
 
     n_cells = int(np.max(np.asarray(FoamFile(prepared / "constant" / "polyMesh" / "owner")[None]))) + 1
-    rank = np.random.default_rng(7 + n).integers(0, n, n_cells)
-    assert sorted(set(rank.tolist())) == list(range(n))
-    (prepared / "constant" / "cellDecomposition").write_text(
-        "FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n"
-        f"{n_cells}\n(\n" + "\n".join(map(str, rank)) + "\n)\n"
-    )
-    (prepared / "system" / "decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-        f'numberOfSubdomains {n};\nmethod manual;\ncoeffs {{ dataFile "cellDecomposition"; }}\n'
-    )
+    manual_decomposition(prepared, np.random.default_rng(7 + n).integers(0, n, n_cells), n)
     run(["decomposePar", "-force"], cwd=prepared, log="decomposePar")
     run_parallel(prepared, n, "dustyParcelFoam")
     run(["reconstructPar", "-newTimes"], cwd=prepared, log="reconstructPar")
@@ -458,16 +462,7 @@ def _layer_decomposition(case: Path, n: int) -> None:
     r = np.hypot(c[:, 0], c[:, 1])
     layers = np.unique(np.round(r[(c[:, 0] < 0) & (np.abs(c[:, 1]) < 4e-3)], 9))
     split = 0.5 * (layers[5] + layers[6])
-    rank = np.where(r < split, 0, 1 if n == 2 else np.where(c[:, 1] > 0, 1, 2))
-    assert sorted(set(rank.tolist())) == list(range(n))
-    (case / "constant" / "cellDecomposition").write_text(
-        "FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n"
-        f"{len(rank)}\n(\n" + "\n".join(map(str, rank)) + "\n)\n"
-    )
-    (case / "system" / "decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-        f'numberOfSubdomains {n};\nmethod manual;\ncoeffs {{ dataFile "cellDecomposition"; }}\n'
-    )
+    manual_decomposition(case, np.where(r < split, 0, 1 if n == 2 else np.where(c[:, 1] > 0, 1, 2)), n)
 
 
 @pytest.mark.parametrize("n,by_position", [(2, True), (3, True), (2, False)],
