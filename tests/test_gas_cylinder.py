@@ -87,7 +87,8 @@ def test_stalled_run_ends_early(case_copy) -> None:
     assert proc.returncode != 0, proc.stdout[-2000:]
     assert "NOT converged: ended as stalled" in proc.stderr, proc.stderr[-2000:]
     s = summary(case)
-    assert s["converged"] is False and 3000 <= s["iterations"] <= 3100
+    # (here at 3 030: no progress after iteration ~30; the cap is 40 000)
+    assert s["converged"] is False and 3000 <= s["iterations"] <= 10000
     assert "NOT steady: stalled at iteration" in (case / "log.dustyCentralFoam").read_text()
 
 
