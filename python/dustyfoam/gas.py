@@ -538,10 +538,14 @@ def _last_change(case: Path) -> tuple[float, float] | None:
     files = sorted((case / "postProcessing" / STEADY_MONITOR).glob("*/solutionChange.dat"),
                    key=lambda f: float(f.parent.name))
     for f in reversed(files):
-        rows = [line.split() for line in f.read_text().splitlines() if line.strip() and not line.startswith("#")]
-        if rows:
+        lines = f.read_text().splitlines()
+        rows = [line.split() for line in lines if line.strip() and not line.startswith("#")]
+        header = [line[1:].split() for line in lines if line.startswith("#") and "missingOrders" in line]
+        if rows and header:
+            # columns: Iteration, the watched fields, missingOrders, the monitors
+            k = header[-1].index("missingOrders")
             try:
-                return max(float(v) for v in rows[-1][1:4]), float(rows[-1][4])
+                return max(float(v) for v in rows[-1][1:k]), float(rows[-1][k])
             except (ValueError, IndexError):
                 return None
     return None

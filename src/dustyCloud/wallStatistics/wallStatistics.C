@@ -187,6 +187,17 @@ void Foam::wallStatistics::meanEnergyLoss
 }
 
 
+Foam::label Foam::wallStatistics::binsUpTo(const scalar thetaMax) const
+{
+    label n = 0;
+    while (n < bins_.nBins() && bins_.thetaMax(n) <= thetaMax + SMALL)
+    {
+        ++n;
+    }
+    return n;
+}
+
+
 Foam::scalar Foam::wallStatistics::maxRelativeError
 (
     const scalar thetaMax,
@@ -195,16 +206,13 @@ Foam::scalar Foam::wallStatistics::maxRelativeError
 {
     scalar worst = 0;
     worstBin = -1;
+    const label nBins = binsUpTo(thetaMax);
     forAll(bins_.patches(), slot)
     {
         const scalarList s(totalSums(slot));
 
-        for (label bin = 0; bin < bins_.nBins(); ++bin)
+        for (label bin = 0; bin < nBins; ++bin)
         {
-            if (bins_.thetaMax(bin) > thetaMax + SMALL)
-            {
-                break;
-            }
             const scalar* b = &s[bin*NSUMS];
             scalar err = GREAT;
             if (b[W] > 0)
@@ -235,14 +243,7 @@ Foam::scalarList Foam::wallStatistics::energyLossSums
     label& nBins
 ) const
 {
-    nBins = 0;
-    while
-    (
-        nBins < bins_.nBins() && bins_.thetaMax(nBins) <= thetaMax + SMALL
-    )
-    {
-        ++nBins;
-    }
+    nBins = binsUpTo(thetaMax);
 
     scalarList out(2*nBins*bins_.patches().size(), Zero);
     forAll(bins_.patches(), slot)

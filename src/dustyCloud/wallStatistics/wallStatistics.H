@@ -117,6 +117,10 @@ private:
         //  (collective)
         scalarList totalSums(const label slot) const;
 
+        //- The number of bins from theta = 0 whose upper edge is at most
+        //  thetaMax (the bins the errors are judged over)
+        label binsUpTo(const scalar thetaMax) const;
+
         //- The mean of Delta E_p/E_p per particle of a bin's sums b (with
         //  impacts) and its standard error
         static void meanEnergyLoss(const scalar* b, scalar& mean, scalar& se);

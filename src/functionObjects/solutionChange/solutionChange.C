@@ -258,9 +258,10 @@ bool Foam::functionObjects::solutionChange::read(const dictionary& dict)
         )
       : 0;
     stallOrders_ =
-        dict.found("stallOrders")
-      ? readChecked(dict, "stallOrders", allowedScalars::positive())
-      : scalar(0.1);
+        readCheckedOrDefault
+        (
+            dict, "stallOrders", 0.1, allowedScalars::positive()
+        );
     stallIteration_ = -1;
 
     monitorNames_.clear();

@@ -116,7 +116,7 @@ Foam::scalar Foam::TargetError<CloudType>::realisationError
 {
     worstBin = -1;
     const label K = realisationSums_.size();
-    if (K < max(minRealisations_, 2))
+    if (K < minRealisations_)   // (>= 2: its allowed range)
     {
         return GREAT;
     }
