@@ -13,7 +13,10 @@
    ``--instructions N``: the instructions per rebound counted by valgrind's
    callgrind (independent of the machine's load; the difference of runs of N
    and 3N trials per shape, so start-up and output cancel), for this build and
-   the ``--before`` one.
+   the ``--before`` one.  ``--shapes``: each shape of the mixture alone (its
+   fraction 1, the others 0), one thread: CPU time per rebound (the
+   difference of runs of N and 3N trials), mean contacts, and its share of
+   the mixture's time.
 2. Statistical error against N (trials per shape, so the mixture has 4N): the
    L1 distance sum_i |F_N - F_4N| dalpha2 between the mixture's F(alpha2) at N
    and at 4N (independent seeds), and the standard errors of the mixture's mean
@@ -23,7 +26,7 @@ Usage::
 
     benchmarks/rebound/benchmark.py [--trials 2500000] [--angles 45 90]
                                     [--error-angle 90] [--quick] [--before DIR]
-                                    [--no-errors] [--instructions N]
+                                    [--no-errors] [--instructions N] [--shapes]
 
 Prints Markdown tables (for benchmarks/README.md, section "Rebound").
 """
@@ -104,6 +107,33 @@ def throughput(work: Path, trials: int, angles: list[float], before: Path | None
     return lines
 
 
+SHAPES = ("sphere", "ellipsoid", "prism", "cutPrism")
+
+
+def shapes(work: Path, trials: int, angles: list[float]) -> list[str]:
+    """CPU time per rebound of each shape alone (one thread) and its share of the mixture."""
+    lines = [
+        "| alpha1 [deg] | shape | rebounds | CPU us/rebound | mean contacts | share of the mixture's time |",
+        "|---|---|---|---|---|---|",
+    ]
+    print("\n".join(lines), flush=True)
+    for a in angles:
+        cost: dict[str, tuple[float, float, float]] = {}
+        for shape in SHAPES:
+            fractions = {f"population/fractions/{s}": "1" if s == shape else "0" for s in SHAPES}
+            case = make_case(work, {"alpha1": f"({a:g})", **fractions})
+            # runs of N and 3N trials: start-up and output cancel in the difference
+            n1, _, cpu1 = run(case, "-nTrials", str(trials), "-threads", "1")
+            n3, _, cpu3 = run(case, "-nTrials", str(3 * trials), "-threads", "1")
+            summary = rebound.row(rebound.read_summary(case / "postProcessing" / "reboundStatistics"), a, shape)
+            cost[shape] = (n3, (cpu3 - cpu1) / (n3 - n1) * 1e6, summary.mean_contacts)
+        total = sum(us for _, us, _ in cost.values())
+        for shape, (n, us, contacts) in cost.items():
+            lines.append(f"| {a:g} | {shape} | {n:.3g} | {us:.2f} | {contacts:.3f} | {us / total:.0%} |")
+            print(lines[-1], flush=True)
+    return lines
+
+
 def instructions(work: Path, trials: int, angles: list[float], before: Path | None = None) -> list[str]:
     """Instructions per mixture rebound (callgrind), for this build and ``before``."""
     builds: list[tuple[str, Path | None]] = [("this", None)]
@@ -176,6 +206,7 @@ def main() -> int:
     parser.add_argument("--no-errors", action="store_true", help="the throughput only")
     parser.add_argument("--instructions", type=int, metavar="N",
                         help="also count instructions per rebound with callgrind (N trials per shape)")
+    parser.add_argument("--shapes", action="store_true", help="also each shape alone (one thread)")
     args = parser.parse_args()
 
     trials = 20_000 if args.quick else args.trials
@@ -188,6 +219,9 @@ def main() -> int:
         if args.instructions:
             print()
             instructions(Path(tmp), args.instructions, args.angles, args.before)
+        if args.shapes:
+            print()
+            shapes(Path(tmp), trials, args.angles)
         if not args.no_errors:
             print()
             errors(Path(tmp), args.error_angle, sizes)
