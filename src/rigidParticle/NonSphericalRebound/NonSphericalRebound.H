@@ -163,6 +163,7 @@ Usage
 
 SourceFiles
     NonSphericalRebound.C
+    NonSphericalReboundLanes.C
     closedFormSphereRebound.C
 
 \*---------------------------------------------------------------------------*/
@@ -292,6 +293,23 @@ private:
             scalar& dtCap
         ) const;
 
+        //- reboundBatch() of bodies of type Type in the AVX2 lanes
+        //  (NonSphericalReboundLanes.C)
+        template<particleShape::shapeType Type>
+        void reboundLanes
+        (
+            const label nBodies,
+            const particleShape* shapes,
+            const quaternion* orientations,
+            const vector& U0,
+            const vector& omega0,
+            const vector& wallNormal,
+            const scalar rho,
+            vector* U,
+            vector* omega,
+            reboundResult* results
+        ) const;
+
         //- rebound() for a shape of type Type (the kernel compiled once
         //  per type: no dispatch on the type in its support functions)
         template<particleShape::shapeType Type>
@@ -351,6 +369,28 @@ public:
                 vector& omega,
                 quaternion& orientation,
                 const vector& wallNormal
+            ) const;
+
+            //- The rebounds of nBodies bodies, each from the impact
+            //  velocity U0 and angular velocity omega0 (world) in its own
+            //  orientation: U[i], omega[i] and results[i] as rebound()
+            //  gives them, to round-off.  Bodies of one shape type (not
+            //  spheres) are followed four at a time in the AVX2 lanes where
+            //  the processor has them (NonSphericalReboundLanes.C); their
+            //  results do not count nRootSteps and maxIterations (0), nor
+            //  the duration and displacement (0)
+            void reboundBatch
+            (
+                const label nBodies,
+                const particleShape* shapes,
+                const quaternion* orientations,
+                const vector& U0,
+                const vector& omega0,
+                const vector& wallNormal,
+                const scalar rho,
+                vector* U,
+                vector* omega,
+                reboundResult* results
             ) const;
 
             //- Closed-form rebound of a sphere of the given radius,

@@ -402,14 +402,34 @@ void Foam::reboundSampler::sampleBlock
         return;
     }
 
-    for (label trial = 0; trial < nHere; ++trial)
+    // The trials in chunks: their shapes and orientations drawn in trial
+    // order (the draws of one trial after another, as before), their
+    // rebounds by reboundBatch (four at a time in the AVX2 lanes), the
+    // tallies in trial order
+    constexpr label chunk = 256;
+    std::vector<particleShape> shapes;
+    shapes.reserve(chunk);
+    std::vector<quaternion> orientations(chunk);
+    std::vector<vector> U(chunk), omega(chunk);
+    std::vector<reboundResult> results(chunk);
+    for (label first = 0; first < nHere; first += chunk)
     {
-        const particleShape shape(population_.sampleOf(type, rnd));
-        quaternion q(uniformRandomOrientationMarsagliaOf(rnd));
-        vector U(U0);
-        vector omega(omega_);
-        const reboundResult r(model_.rebound(shape, rho_, U, omega, q, n));
-        add(makeTally(U, omega, r, shape.a()));
+        const label m = min(chunk, nHere - first);
+        shapes.clear();
+        for (label i = 0; i < m; ++i)
+        {
+            shapes.push_back(population_.sampleOf(type, rnd));
+            orientations[i] = uniformRandomOrientationMarsagliaOf(rnd);
+        }
+        model_.reboundBatch
+        (
+            m, shapes.data(), orientations.data(), U0, omega_, n, rho_,
+            U.data(), omega.data(), results.data()
+        );
+        for (label i = 0; i < m; ++i)
+        {
+            add(makeTally(U[i], omega[i], results[i], shapes[i].a()));
+        }
     }
 }
 
