@@ -393,6 +393,10 @@ public:
                 reboundResult* results
             ) const;
 
+            //- reboundBatch uses the AVX2 lanes (the processor has AVX2
+            //  and FMA, and the library was built with GCC on x86-64)
+            static bool lanesAvailable();
+
             //- Closed-form rebound of a sphere of the given radius,
             //  eqs. (1)-(5) solved by hand (doc/derivations.md sect. 1;
             //  always one contact:

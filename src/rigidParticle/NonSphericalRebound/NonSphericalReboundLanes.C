@@ -816,7 +816,6 @@ void Foam::NonSphericalRebound::reboundLanes
                 }
                 t1 = (bc(1)/vsqrt(magSqr(t1)))*t1;
             }
-            m4 fail{0, 0, 0, 0};
             const v3 t2(cross(nb, t1));
             const v3 Kt1(mobility(r, invJm, t1));
             const v3 Kt2(mobility(r, invJm, t2));
@@ -842,36 +841,86 @@ void Foam::NonSphericalRebound::reboundLanes
             const v4 F3(D2*Knn + Knt1*c1 + Knt2*c2);
 
             v4 s(dvc/Knn);
-            m4 going(approach & ~fail);
+            m4 fail{0, 0, 0, 0};
+            m4 going(approach);
             m4 done{0, 0, 0, 0};
             for (label iter = 1; iter <= maxIterations_ && any(going); ++iter)
             {
                 const v4 F(F0 + s*(F1 + s*(F2 + s*F3)));
                 const v4 dF(F1 + s*(bc(2)*F2 + bc(3)*s*F3));
+                const v4 ddF(bc(2)*F2 + bc(6)*F3*s);
                 const m4 bad(going & ~(dF > zero));
                 fail |= bad;
                 going &= ~bad;
-                const v4 ds(F/dF);
+                // Halley's step (cubic convergence; Newton's where the
+                // correction would not be smaller)
+                const v4 denom(bc(2)*dF*dF - F*ddF);
+                const v4 ds
+                (
+                    sel(denom > dF*dF, bc(2)*F*dF/denom, F/dF)
+                );
                 s = sel(going, s - ds, s);
                 const m4 conv(going & (vabs(ds) <= bc(tolerance_)*vabs(s)));
                 done |= conv;
                 going &= ~conv;
             }
-            fail |= going;
-            fail |= done & ~(s > zero);
+            // Tangential change for s (contactEquations::tangential): true
+            // where M(s) is regular
+            auto tangential = [&](const v4 x, v4& T1, v4& T2) -> m4
+            {
+                const v4 lambda(Cf*x/magVc);
+                const v4 M11(bc(1) + bc(0.5)*lambda*K11);
+                const v4 M12(bc(0.5)*lambda*K12);
+                const v4 M22(bc(1) + bc(0.5)*lambda*K22);
+                const v4 r1(-lambda*(g1 + bc(0.5)*Ktn1*x));
+                const v4 r2(-lambda*(g2 + bc(0.5)*Ktn2*x));
+                const v4 det(M11*M22 - M12*M12);
+                const v4 invDet(bc(1)/det);
+                T1 = (M22*r1 - M12*r2)*invDet;
+                T2 = (M11*r2 - M12*r1)*invDet;
+                return vabs(det) >= bc(1e-14);
+            };
+            v4 T1, T2;
+            const m4 newtonOk(done & (s > zero) & tangential(s, T1, T2));
 
-            // Tangential change for s (contactEquations::tangential)
-            const v4 lambda(Cf*s/magVc);
-            const v4 M11(bc(1) + bc(0.5)*lambda*K11);
-            const v4 M12(bc(0.5)*lambda*K12);
-            const v4 M22(bc(1) + bc(0.5)*lambda*K22);
-            const v4 r1(-lambda*(g1 + bc(0.5)*Ktn1*s));
-            const v4 r2(-lambda*(g2 + bc(0.5)*Ktn2*s));
-            const v4 det(M11*M22 - M12*M12);
-            fail |= done & ~(vabs(det) >= bc(1e-14));
-            const v4 invDet(bc(1)/det);
-            const v4 T1((M22*r1 - M12*r2)*invDet);
-            const v4 T2((M11*r2 - M12*r1)*invDet);
+            // Where Newton failed: the secant-accelerated substitution
+            // (contactEquations::substitution)
+            const m4 retry(approach & ~newtonOk);
+            m4 ok(newtonOk);
+            if (any(retry))
+            {
+                v4 x(dvc/Knn), xPrev(x), gPrev(zero);
+                m4 havePrev{0, 0, 0, 0};
+                m4 iterating(retry);
+                m4 converged{0, 0, 0, 0};
+                v4 U1(zero), U2(zero);
+                for (label iter = 1; iter <= maxIterations_ && any(iterating); ++iter)
+                {
+                    v4 S1, S2;
+                    const m4 regular(tangential(x, S1, S2));
+                    iterating &= regular;
+                    const v4 g((dvc - Knt1*S1 - Knt2*S2)/Knn - x);
+                    const m4 conv(iterating & (vabs(g) <= bc(tolerance_)*vabs(x)));
+                    converged |= conv;
+                    U1 = sel(conv, S1, U1);
+                    U2 = sel(conv, S2, U2);
+                    iterating &= ~conv;
+                    v4 xNext(x + g);
+                    const v4 secant(x - g*(x - xPrev)/(g - gPrev));
+                    xNext = sel(havePrev & (g != gPrev) & (secant > zero), secant, xNext);
+                    xPrev = sel(iterating, x, xPrev);
+                    gPrev = sel(iterating, g, gPrev);
+                    havePrev |= iterating;
+                    x = sel(iterating, xNext, x);
+                }
+                // a pulling wall (x <= 0) is left to rebound()'s regula falsi
+                const m4 subOk(converged & (x > zero));
+                s = sel(subOk, x, s);
+                T1 = sel(subOk, U1, T1);
+                T2 = sel(subOk, U2, T2);
+                ok |= subOk;
+            }
+            fail = approach & ~ok;
 
             // The lanes that failed start again in rebound()
             for (int i = 0; i < 4; ++i)
@@ -903,7 +952,7 @@ void Foam::NonSphericalRebound::reboundLanes
             {
                 if (apply[i] && ++nContacts[i] >= maxContacts_)
                 {
-                    { static int c857 = 0; if (c857++ < 3) Info<< "fallback at 857 lane " << i << " fail " << nContacts[i] << endl; finish(i, false); }
+                    finish(i, false);
                 }
             }
         }
@@ -1129,6 +1178,18 @@ void Foam::NonSphericalRebound::reboundLanes
 
 // * * * * * * * * * * * * * * * * Dispatch * * * * * * * * * * * * * * * * //
 
+bool Foam::NonSphericalRebound::lanesAvailable()
+{
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+    static const bool avx2 =
+        __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return avx2;
+#else
+    return false;
+#endif
+}
+
+
 void Foam::NonSphericalRebound::reboundBatch
 (
     const label nBodies,
@@ -1145,14 +1206,9 @@ void Foam::NonSphericalRebound::reboundBatch
 {
     bool lanes =
         nBodies > 0
+     && lanesAvailable()
      && friction_ != frictionType::none
      && !(friction_ == frictionType::constant && Cf_ <= 0);
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-    lanes = lanes && __builtin_cpu_supports("avx2")
-        && __builtin_cpu_supports("fma");
-#else
-    lanes = false;
-#endif
     for (label i = 1; lanes && i < nBodies; ++i)
     {
         lanes = shapes[i].type() == shapes[0].type();

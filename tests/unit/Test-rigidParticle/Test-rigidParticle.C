@@ -27,6 +27,10 @@ Description
       frictionless sphere gains no spin; the general multi-contact code on
       a sphere equals the closed form; the default model never gains
       energy; the a_n law's values of doc/model-readings.md sect. 1.
+    - Batch: reboundBatch (the AVX2 lanes) gives rebound()'s contacts and,
+      to 1e-9, its velocities for 99.9 % of the bodies; bodies that leave
+      the lanes' path, friction none and spheres are rebound()'s to the
+      bit.
     - Bad dictionary entries stop with a FatalIOError naming the entry.
     - The random orientation is uniform (mean rotation matrix ~ 0) and the
       quaternion convention is q.R() & x == q.transform(x).
@@ -43,6 +47,8 @@ Description
 #include "particleShapePopulation.H"
 #include "randomOrientation.H"
 #include "NonSphericalRebound.H"
+
+#include <vector>
 
 using namespace Foam;
 using constant::mathematical::pi;
@@ -635,6 +641,145 @@ static void checkRebound(Random& rnd, const label nTrials)
 }
 
 
+//- reboundBatch (four bodies at a time in the AVX2 lanes) against rebound()
+//  body by body: the same contacts and, to round-off, the same velocities;
+//  bodies off the lanes' path (maxIterations 1), friction none and spheres
+//  go through rebound() itself: identical to the bit
+static void checkBatch(Random& rnd, const label nTrials)
+{
+    Info<< "Batch" << nl;
+    Info<< "    lanes: "
+        << (NonSphericalRebound::lanesAvailable() ? "AVX2" : "none (rebound() per body)")
+        << nl;
+
+    const vector n(0, 1, 0);
+    const scalar rho = 2650, speed = 100, a = 5e-6;
+    const labelList chunks({1, 2, 3, 5, 64, 256});
+
+    struct setting
+    {
+        word shape;
+        scalar alphaDeg;
+        scalar spin;
+        word coeffs;
+    };
+    const List<setting> settings
+    ({
+        {"ellipsoid", 30, 0, ""},
+        {"prism", 90, 0, ""},
+        {"cutPrism", 60, 0.3, ""},
+        {"prism", 45, 0.3, "normalRestitution constant; an 0.5; friction constant; Cf 0.4;"},
+        {"prism", 90, 0.3, "maxContacts 2;"},
+        {"cutPrism", 90, 0, "maxFlightSteps 10;"},
+        {"ellipsoid", 90, 0.3, "maxIterations 1;"},
+        {"cutPrism", 45, 0, "friction none;"},
+        {"sphere", 60, 0.3, ""},
+    });
+
+    for (const setting& set : settings)
+    {
+        const NonSphericalRebound model
+        (
+            dictionary(IStringStream(set.coeffs)())
+        );
+        const dictionary popDict
+        (
+            IStringStream
+            (
+                "a " + std::to_string(a) + "; fractions { " + set.shape + " 1; }"
+            )()
+        );
+        const particleShapePopulation population(popDict);
+        const scalar alpha = set.alphaDeg*pi/180;
+        const vector U0(speed*Foam::cos(alpha), -speed*Foam::sin(alpha), 0);
+        const vector omega0(set.spin*speed/a*rnd.GaussNormal<vector>());
+
+        std::vector<particleShape> shapes;
+        std::vector<quaternion> qs;
+        for (label i = 0; i < nTrials; ++i)
+        {
+            shapes.push_back(population.sample(rnd));
+            qs.push_back(uniformRandomOrientation(rnd));
+        }
+        std::vector<vector> Ub(nTrials), wb(nTrials);
+        std::vector<reboundResult> rb(nTrials);
+        for (label first = 0, k = 0; first < nTrials; ++k)
+        {
+            const label m = min(chunks[k % chunks.size()], nTrials - first);
+            model.reboundBatch
+            (
+                m, &shapes[first], &qs[first], U0, omega0, n, rho,
+                &Ub[first], &wb[first], &rb[first]
+            );
+            first += m;
+        }
+
+        label nSame = 0, nIdentical = 0;
+        scalar worst = 0;
+        for (label i = 0; i < nTrials; ++i)
+        {
+            vector U(U0), omega(omega0);
+            quaternion q(qs[i]);
+            const reboundResult r =
+                model.rebound(shapes[i], rho, U, omega, q, n);
+            const scalar d = max
+            (
+                max(mag(U - Ub[i])/speed, mag(omega - wb[i])*a/speed),
+                mag(r.kineticEnergyAfter - rb[i].kineticEnergyAfter)
+               /r.kineticEnergyBefore
+            );
+            if
+            (
+                r.nContacts == rb[i].nContacts
+             && r.separated == rb[i].separated
+             && r.converged == rb[i].converged
+            )
+            {
+                ++nSame;
+                worst = max(worst, d);
+            }
+            if (U == Ub[i] && omega == wb[i] && r.nContacts == rb[i].nContacts)
+            {
+                ++nIdentical;
+            }
+        }
+        const std::string name
+        (
+            set.shape + " at " + str(set.alphaDeg) + " deg, spin "
+          + str(set.spin) + (set.coeffs.empty() ? "" : ", " + set.coeffs)
+        );
+        if
+        (
+            set.coeffs == "maxIterations 1;" || set.coeffs == "friction none;"
+         || set.shape == "sphere"
+        )
+        {
+            check
+            (
+                nIdentical == nTrials,
+                name + ": through rebound(), identical to the bit ("
+              + str(nIdentical) + " of " + str(nTrials) + ")"
+            );
+        }
+        else
+        {
+            // The lanes' own arithmetic (not rebound() for every body):
+            // their round-off differs from it
+            const bool own =
+                !NonSphericalRebound::lanesAvailable() || nIdentical < nTrials;
+            check
+            (
+                nSame >= nTrials - nTrials/1000 && worst < 1e-9 && own,
+                name + ": the contacts of rebound() in " + str(nSame)
+              + " of " + str(nTrials) + ", velocities and energy within "
+              + str(worst) + " of them (" + str(nTrials - nIdentical)
+              + " differing by round-off)"
+            );
+        }
+    }
+}
+
+
 static void checkBadEntries()
 {
     Info<< "Bad entries" << nl;
@@ -885,6 +1030,7 @@ int main(int argc, char *argv[])
     checkRestitutionLaw();
     checkPopulationAndOrientation(rnd);
     checkRebound(rnd, nTrials);
+    checkBatch(rnd, nTrials);
     checkBadEntries();
 
     Info<< nl << (nFail ? "FAILED: " : "All passed: ") << nFail
