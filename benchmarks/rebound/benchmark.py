@@ -16,7 +16,7 @@
    the ``--before`` one.  ``--shapes``: each shape of the mixture alone (its
    fraction 1, the others 0), one thread: CPU time per rebound (the
    difference of runs of N and 3N trials), mean contacts, and its share of
-   the mixture's time.
+   the mixture's time, for this build and the ``--before`` one.
 2. Statistical error against N (trials per shape, so the mixture has 4N): the
    L1 distance sum_i |F_N - F_4N| dalpha2 between the mixture's F(alpha2) at N
    and at 4N (independent seeds), and the standard errors of the mixture's mean
@@ -110,27 +110,40 @@ def throughput(work: Path, trials: int, angles: list[float], before: Path | None
 SHAPES = ("sphere", "ellipsoid", "prism", "cutPrism")
 
 
-def shapes(work: Path, trials: int, angles: list[float]) -> list[str]:
-    """CPU time per rebound of each shape alone (one thread) and its share of the mixture."""
+def shapes(work: Path, trials: int, angles: list[float], before: Path | None = None) -> list[str]:
+    """CPU time per rebound of each shape alone (one thread) and its share of the mixture,
+    for this build and ``before``."""
+    builds: list[tuple[str, Path | None]] = [("this", None)]
+    if before is not None:
+        builds.insert(0, ("before", before))
     lines = [
-        "| alpha1 [deg] | shape | rebounds | CPU us/rebound | mean contacts | share of the mixture's time |",
-        "|---|---|---|---|---|---|",
+        "| alpha1 [deg] | shape | build | rebounds | CPU us/rebound | mean contacts "
+        "| share of the mixture's time | speed-up (CPU) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     print("\n".join(lines), flush=True)
     for a in angles:
-        cost: dict[str, tuple[float, float, float]] = {}
+        cost: dict[tuple[str, str], tuple[float, float, float]] = {}
         for shape in SHAPES:
             fractions = {f"population/fractions/{s}": "1" if s == shape else "0" for s in SHAPES}
             case = make_case(work, {"alpha1": f"({a:g})", **fractions})
-            # runs of N and 3N trials: start-up and output cancel in the difference
-            n1, _, cpu1 = run(case, "-nTrials", str(trials), "-threads", "1")
-            n3, _, cpu3 = run(case, "-nTrials", str(3 * trials), "-threads", "1")
-            summary = rebound.row(rebound.read_summary(case / "postProcessing" / "reboundStatistics"), a, shape)
-            cost[shape] = (n3, (cpu3 - cpu1) / (n3 - n1) * 1e6, summary.mean_contacts)
-        total = sum(us for _, us, _ in cost.values())
-        for shape, (n, us, contacts) in cost.items():
-            lines.append(f"| {a:g} | {shape} | {n:.3g} | {us:.2f} | {contacts:.3f} | {us / total:.0%} |")
-            print(lines[-1], flush=True)
+            for name, build in builds:
+                # runs of N and 3N trials: start-up and output cancel in the difference
+                _, _, cpu1 = run(case, "-nTrials", str(trials), "-threads", "1", build=build)
+                n3, _, cpu3 = run(case, "-nTrials", str(3 * trials), "-threads", "1", build=build)
+                summary = rebound.row(rebound.read_summary(case / "postProcessing" / "reboundStatistics"), a, shape)
+                cost[(shape, name)] = (n3, (cpu3 - cpu1) / (2 * trials) * 1e6, summary.mean_contacts)
+        for shape in SHAPES:
+            for name, _ in builds:
+                n, us, contacts = cost[(shape, name)]
+                total = sum(cost[(s, name)][1] for s in SHAPES)
+                # (a sphere's closed form once per block costs nothing to compare)
+                gain = (f"{cost[(shape, 'before')][1] / us:.2f}"
+                        if name == "this" and before is not None and us > 0.05 else "")
+                lines.append(
+                    f"| {a:g} | {shape} | {name} | {n:.3g} | {us:.2f} | {contacts:.3f} | {us / total:.0%} | {gain} |"
+                )
+                print(lines[-1], flush=True)
     return lines
 
 
@@ -221,7 +234,7 @@ def main() -> int:
             instructions(Path(tmp), args.instructions, args.angles, args.before)
         if args.shapes:
             print()
-            shapes(Path(tmp), trials, args.angles)
+            shapes(Path(tmp), trials, args.angles, args.before)
         if not args.no_errors:
             print()
             errors(Path(tmp), args.error_angle, sizes)

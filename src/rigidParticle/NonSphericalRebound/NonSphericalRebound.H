@@ -125,6 +125,19 @@ Description
     statistics: benchmarks/README.md, section Rebound), and on one machine
     they are the same for any number of threads.
 
+    Batches: reboundBatch follows many bodies of one shape type (the
+    reboundStatistics Monte Carlo) four at a time in the four double lanes
+    of the AVX2 registers (NonSphericalReboundLanes.C): the same algorithm
+    phase by phase (contact with Newton's iteration - Halley's step - and
+    the secant-accelerated substitution where it fails, flight bounds,
+    separation tests, steps, touch location), a lane taking the next body
+    when its body has separated, and a body that leaves the common path (a
+    regula falsi contact, a touch not located, the caps) handed to
+    rebound() from its impact.  Its results are rebound()'s to round-off
+    (the same contacts; tests/unit/Test-rigidParticle, section Batch), the
+    rebound Monte Carlo 1.4-1.6 times faster (benchmarks/README.md,
+    section Rebound).
+
     Frames and orientation: U, omega and wallNormal are in the world
     frame; the quaternion q maps body to world coordinates
     (x_world = q.R() & x_body = q.transform(x_body), OpenFOAM's
@@ -376,9 +389,9 @@ public:
             //  orientation: U[i], omega[i] and results[i] as rebound()
             //  gives them, to round-off.  Bodies of one shape type (not
             //  spheres) are followed four at a time in the AVX2 lanes where
-            //  the processor has them (NonSphericalReboundLanes.C); their
-            //  results do not count nRootSteps and maxIterations (0), nor
-            //  the duration and displacement (0)
+            //  the processor has them (NonSphericalReboundLanes.C).  For
+            //  the bodies the lanes finish, nRootSteps, maxIterations,
+            //  duration and displacement are not counted (0)
             void reboundBatch
             (
                 const label nBodies,

@@ -13,23 +13,30 @@ Description
     NonSphericalRebound::reboundBatch: the rebounds of many bodies of one
     shape type, four at a time in the four double lanes of the AVX2
     registers.  Each lane follows one body through the algorithm of
-    NonSphericalRebound::rebound (NonSphericalRebound.C: the same contact
-    (eqs. 1-5, Newton on the cubic), the same flight bounds, separation
-    tests, free-flight steps and touch location), all four lanes advancing
-    together: a phase (contact, separation test, step, touch location) runs
-    for the lanes that need it, the others keep their state, and a lane
-    whose body has left the wall takes the next body of the batch.  A lane
-    that leaves the common path (a contact whose Newton iteration fails or
-    lands on dv_p <= 0, a contact point without tangential velocity, a
-    touch not located within its iterations, the flight's caps) gives its
-    body to rebound(), which starts it again from its impact: every result
-    is rebound()'s or the lanes' rendering of the same arithmetic, which
-    differs from it by round-off (fused multiply-adds, the order of a few
-    sums, libm called per lane).
+    NonSphericalRebound::rebound (NonSphericalRebound.C, eqs. 1-5 of
+    Tsirkunov, Romanyuk & Panfilov): the same contact (the cubic F(s) =
+    det M(s) f(s) of eqs. 3-5 by Newton's iteration, here with Halley's
+    step, and the secant-accelerated substitution where it fails), the
+    same flight bounds, separation tests, free-flight steps and touch
+    location.  The four lanes advance together: each phase (contacts,
+    separation tests, a step, touch location) runs for the lanes that need
+    it, the others keep their state, and a lane whose body has separated
+    takes the next body of the batch.  A lane that leaves the common path
+    (a contact left to the regula falsi, a touch not located within its
+    iterations, maxContacts or maxFlightSteps reached, sliding without
+    rotation) hands its body to rebound(), which starts it again from its
+    impact.  Every result is therefore rebound()'s, or the lanes' rendering
+    of the same arithmetic, which differs from it by round-off (fused
+    multiply-adds, a few sums in another order, glibc's vector exp and log
+    for a_n and C_f; Halley's step converges to the same root within
+    'tolerance'): the same contacts, velocities to ~1e-12
+    (tests/unit/Test-rigidParticle, section Batch).
 
     The lanes are compiled for x86-64-v3 (AVX2, FMA); on a processor
-    without them, and for spheres or friction none, reboundBatch calls
-    rebound() for each body.
+    without them, for spheres and for friction none, reboundBatch calls
+    rebound() for each body.  The lanes run with floating-point traps held
+    (a lane without a body, or masked out of a phase, may divide by zero);
+    the environment is restored on return.
 
 \*---------------------------------------------------------------------------*/
 

@@ -27,7 +27,11 @@ Description
     orientation; its size and impact are the same in every trial (the
     population draws nothing for it), so the closed form and what a trial
     adds to the tallies are computed once per block and added trial by
-    trial (the same sums to the bit).
+    trial (the same sums to the bit).  The other shapes' trials go in
+    chunks of 256: their shapes and orientations are drawn in trial order
+    (the same draws as one trial after another), their rebounds computed by
+    NonSphericalRebound::reboundBatch (four at a time in the AVX2 lanes
+    where the processor has them), and their tallies added in trial order.
 
     Impact frame (doc/model-readings.md sect. 6, Fig. 6): Y the wall normal
     (into the gas), X the incident velocity's forward tangential direction
