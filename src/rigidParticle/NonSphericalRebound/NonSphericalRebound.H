@@ -231,6 +231,19 @@ struct reboundResult
 };
 
 
+//- The bodies of a batch of rebounds (NonSphericalRebound::reboundBatch):
+//  their shapes and orientations, and where their results go
+struct reboundBodies
+{
+    label n;
+    const particleShape* shapes;
+    const quaternion* orientations;
+    vector* U;
+    vector* omega;
+    reboundResult* results;
+};
+
+
 /*---------------------------------------------------------------------------*\
                      Class NonSphericalRebound Declaration
 \*---------------------------------------------------------------------------*/
@@ -311,16 +324,11 @@ private:
         template<particleShape::shapeType Type>
         void reboundLanes
         (
-            const label nBodies,
-            const particleShape* shapes,
-            const quaternion* orientations,
+            const reboundBodies& bodies,
             const vector& U0,
             const vector& omega0,
             const vector& wallNormal,
-            const scalar rho,
-            vector* U,
-            vector* omega,
-            reboundResult* results
+            const scalar rho
         ) const;
 
         //- rebound() for a shape of type Type (the kernel compiled once
@@ -384,7 +392,7 @@ public:
                 const vector& wallNormal
             ) const;
 
-            //- The rebounds of nBodies bodies, each from the impact
+            //- The rebounds of bodies.n bodies, each from the impact
             //  velocity U0 and angular velocity omega0 (world) in its own
             //  orientation: U[i], omega[i] and results[i] as rebound()
             //  gives them, to round-off.  Bodies of one shape type (not
@@ -394,16 +402,11 @@ public:
             //  duration and displacement are not counted (0)
             void reboundBatch
             (
-                const label nBodies,
-                const particleShape* shapes,
-                const quaternion* orientations,
+                const reboundBodies& bodies,
                 const vector& U0,
                 const vector& omega0,
                 const vector& wallNormal,
-                const scalar rho,
-                vector* U,
-                vector* omega,
-                reboundResult* results
+                const scalar rho
             ) const;
 
             //- reboundBatch uses the AVX2 lanes (the processor has AVX2

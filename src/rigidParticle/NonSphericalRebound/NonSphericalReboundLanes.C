@@ -594,18 +594,20 @@ template<Foam::particleShape::shapeType Type>
 __attribute__((flatten))
 void Foam::NonSphericalRebound::reboundLanes
 (
-    const label nBodies,
-    const particleShape* shapes,
-    const quaternion* orientations,
+    const reboundBodies& bodies,
     const vector& U0,
     const vector& omega0,
     const vector& wallNormal,
-    const scalar rho,
-    vector* U,
-    vector* omega,
-    reboundResult* results
+    const scalar rho
 ) const
 {
+    const label nBodies = bodies.n;
+    const particleShape* shapes = bodies.shapes;
+    const quaternion* orientations = bodies.orientations;
+    vector* U = bodies.U;
+    vector* omega = bodies.omega;
+    reboundResult* results = bodies.results;
+
     const vector nw(wallNormal/Foam::mag(wallNormal));
     const v3 n{bc(nw.x()), bc(nw.y()), bc(nw.z())};
 
@@ -1162,24 +1164,6 @@ void Foam::NonSphericalRebound::reboundLanes
 
 #pragma GCC pop_options
 
-#else
-
-template<Foam::particleShape::shapeType Type>
-void Foam::NonSphericalRebound::reboundLanes
-(
-    const label nBodies,
-    const particleShape* shapes,
-    const quaternion* orientations,
-    const vector& U0,
-    const vector& omega0,
-    const vector& wallNormal,
-    const scalar rho,
-    vector* U,
-    vector* omega,
-    reboundResult* results
-) const
-{}
-
 #endif
 
 
@@ -1199,63 +1183,62 @@ bool Foam::NonSphericalRebound::lanesAvailable()
 
 void Foam::NonSphericalRebound::reboundBatch
 (
-    const label nBodies,
-    const particleShape* shapes,
-    const quaternion* orientations,
+    const reboundBodies& bodies,
     const vector& U0,
     const vector& omega0,
     const vector& wallNormal,
-    const scalar rho,
-    vector* U,
-    vector* omega,
-    reboundResult* results
+    const scalar rho
 ) const
 {
     bool lanes =
-        nBodies > 0
+        bodies.n > 0
      && lanesAvailable()
      && friction_ != frictionType::none
      && !(friction_ == frictionType::constant && Cf_ <= 0);
-    for (label i = 1; lanes && i < nBodies; ++i)
+    for (label i = 1; lanes && i < bodies.n; ++i)
     {
-        lanes = shapes[i].type() == shapes[0].type();
+        lanes = bodies.shapes[i].type() == bodies.shapes[0].type();
     }
-    typedef particleShape::shapeType shapeType;
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
     if (lanes)
     {
-        switch (shapes[0].type())
+        typedef particleShape::shapeType shapeType;
+        switch (bodies.shapes[0].type())
         {
             case shapeType::ellipsoid:
                 reboundLanes<shapeType::ellipsoid>
                 (
-                    nBodies, shapes, orientations, U0, omega0, wallNormal,
-                    rho, U, omega, results
+                    bodies, U0, omega0, wallNormal, rho
                 );
                 return;
             case shapeType::prism:
                 reboundLanes<shapeType::prism>
                 (
-                    nBodies, shapes, orientations, U0, omega0, wallNormal,
-                    rho, U, omega, results
+                    bodies, U0, omega0, wallNormal, rho
                 );
                 return;
             case shapeType::cutPrism:
                 reboundLanes<shapeType::cutPrism>
                 (
-                    nBodies, shapes, orientations, U0, omega0, wallNormal,
-                    rho, U, omega, results
+                    bodies, U0, omega0, wallNormal, rho
                 );
                 return;
             case shapeType::sphere:
                 break;
         }
     }
-    for (label i = 0; i < nBodies; ++i)
+#endif
+    for (label i = 0; i < bodies.n; ++i)
     {
-        U[i] = U0;
-        omega[i] = omega0;
-        quaternion q(orientations[i]);
-        results[i] = rebound(shapes[i], rho, U[i], omega[i], q, wallNormal);
+        bodies.U[i] = U0;
+        bodies.omega[i] = omega0;
+        quaternion q(bodies.orientations[i]);
+        bodies.results[i] =
+            rebound
+            (
+                bodies.shapes[i], rho, bodies.U[i], bodies.omega[i], q,
+                wallNormal
+            );
     }
 }
 

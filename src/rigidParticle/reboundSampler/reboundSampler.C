@@ -423,8 +423,12 @@ void Foam::reboundSampler::sampleBlock
         }
         model_.reboundBatch
         (
-            m, shapes.data(), orientations.data(), U0, omega_, n, rho_,
-            U.data(), omega.data(), results.data()
+            reboundBodies
+            {
+                m, shapes.data(), orientations.data(), U.data(), omega.data(),
+                results.data()
+            },
+            U0, omega_, n, rho_
         );
         for (label i = 0; i < m; ++i)
         {

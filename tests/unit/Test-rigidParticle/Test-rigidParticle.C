@@ -708,8 +708,12 @@ static void checkBatch(Random& rnd, const label nTrials)
             const label m = min(chunks[k % chunks.size()], nTrials - first);
             model.reboundBatch
             (
-                m, &shapes[first], &qs[first], U0, omega0, n, rho,
-                &Ub[first], &wb[first], &rb[first]
+                reboundBodies
+                {
+                    m, &shapes[first], &qs[first], &Ub[first], &wb[first],
+                    &rb[first]
+                },
+                U0, omega0, n, rho
             );
             first += m;
         }
