@@ -136,7 +136,9 @@ Description
     rebound() from its impact.  Its results are rebound()'s to round-off
     (the same contacts; tests/unit/Test-rigidParticle, section Batch), the
     rebound Monte Carlo 1.4-1.6 times faster (benchmarks/README.md,
-    section Rebound).
+    section Rebound).  The lanes are a second rendering of the algorithm
+    of this file: a change to one is a change to both, which the Batch
+    test holds together body by body.
 
     Frames and orientation: U, omega and wallNormal are in the world
     frame; the quaternion q maps body to world coordinates
