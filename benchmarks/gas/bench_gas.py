@@ -12,6 +12,7 @@ Usage (after ``. etc/bashrc``, from the repository top)::
     python benchmarks/gas/bench_gas.py schemes [-level medium] [-iterations 600]
     python benchmarks/gas/bench_gas.py implicit [-levels coarse medium] [-max-minutes 30] [-stock-levels coarse]
                                                 [-stock-cached coarse] [-lusgs]
+    python benchmarks/gas/bench_gas.py mach [-mach 1.5 3.18 4.0 4.5 6.4] [-level coarse] [-jobs 2]
     python benchmarks/gas/bench_gas.py table            # print the tables from the saved results
 
 ``levels`` runs ``tutorials/cylinderM3/gas`` to its automatic steady-state stop
@@ -67,12 +68,20 @@ differences of the implicit answers from stock's and the CPU ratio.
 cold forward-Euler entry instead (dustyCentralFoam with one stage gives
 stock's fields to the last bit).
 
+``mach`` runs the tutorial on one level from Billig's shock at other free-stream
+Mach numbers (only ``Uinf`` of constant/caseParameters changed, the speed of
+sound kept), ``-jobs`` runs at a time: per Mach number how the run ended (its
+own stop, stalled, the iteration cap), iterations, CPU, the change per iteration
+at the end, and the answer against Billig's standoff and the pitot pressure
+(the gas README, "Other free streams").
+
 Results go to build/bench/gas/*.json; runs in build/bench/gas/<name>/.
 """
 
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import datetime
 import json
 import math
@@ -630,6 +639,52 @@ def implicit_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+# ----------------------------------------------------------------------------
+# mach
+# ----------------------------------------------------------------------------
+
+
+def run_mach(mach: float, level: str) -> dict:
+    """The tutorial at free-stream Mach number ``mach`` (Uinf scaled, the rest as shipped), from Billig's shock."""
+    fs = read_free_stream(TUTORIAL / "constant" / "caseParameters")
+    uinf = mach * fs.Uinf / fs.mach
+    case = fresh_case(f"mach-{mach:g}-{level}")
+    set_entry(case, "constant/caseParameters", "Uinf", f"{uinf:.6g}")
+    proc = subprocess.run(["./Allrun", "-level", level], cwd=case, capture_output=True, text=True)
+    log = solver_log(case).read_text() if solver_log(case).is_file() else ""
+    ended = (
+        "own stop" if "steady state reached" in log
+        else "stalled" if "NOT steady: stalled" in log
+        else "iteration cap" if proc.returncode != 0 and "End" in log
+        else f"failed ({proc.returncode})"
+    )
+    s = asdict(summarize(case))
+    change = None
+    f = case / "postProcessing" / "steadyState" / "0" / "solutionChange.dat"
+    if f.is_file():
+        rows = [line.split() for line in f.read_text().splitlines() if line and not line.startswith("#")]
+        if rows:
+            change = max(float(x) for x in rows[-1][1:4])
+    s.update(requested_mach=mach, Uinf=uinf, ended=ended, exit=proc.returncode, final_change=change)
+    return s
+
+
+def mach_table(rows: list[dict]) -> str:
+    lines = [
+        "| M | Uinf [m/s] | level | ended | iterations | CPU [s] | change at the end | standoff vs Billig "
+        "| p_stag vs pitot | Allrun exit |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in sorted(rows, key=lambda r: (r["level"], r["mach"])):
+        change = f"{r['final_change']:.1e}" if r.get("final_change") is not None else ""
+        lines.append(
+            f"| {r['mach']:.2f} | {r['Uinf']:.0f} | {r['level']} | {r['ended']} | {r['iterations']} "
+            f"| {r['cpu_time_s']:.0f} | {change} | {100 * (r['standoff_m'] / r['standoff_billig_m'] - 1):+.1f} % "
+            f"| {100 * (r['p_stag_Pa'] / r['p_pitot_Pa'] - 1):+.2f} % | {r['exit']} |"
+        )
+    return "\n".join(lines)
+
+
 def save(name: str, data: object) -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     meta = {"date": datetime.date.today().isoformat(), "cores": os.cpu_count()}
@@ -680,6 +735,10 @@ def main() -> None:
                    help="stop a run after this many CPU seconds of its solver (a budget, e.g. 5x the implicit chain's)")
     p.add_argument("-stock-only", action="store_true",
                    help="run only stock on -stock-levels (the implicit answer is the cache's sequenced entry)")
+    p = sub.add_parser("mach")
+    p.add_argument("-mach", type=float, nargs="+", default=[1.5, 3.18, 4.0, 4.5, 6.4])
+    p.add_argument("-level", default="coarse")
+    p.add_argument("-jobs", type=int, default=2, help="runs at a time")
     sub.add_parser("table")
     args = parser.parse_args()
     check_environment()
@@ -723,9 +782,18 @@ def main() -> None:
     elif args.cmd == "grid-study":
         print(grid_table(cached_grid_study(args.levels, Path(args.output))))
         return
+    elif args.cmd == "mach":
+        old = {(r["requested_mach"], r["level"]): r for r in (load("mach") or [])}
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            for r in pool.map(lambda m: run_mach(m, args.level), args.mach):
+                old[(r["requested_mach"], r["level"])] = r
+        save("mach", list(old.values()))
 
     levels, paper, lts, wall = load("levels"), load("paper-cost"), load("lts-vs-global"), load("wall")
-    seq, schemes, implicit = load("sequence"), load("schemes"), load("implicit")
+    seq, schemes, implicit, mach = load("sequence"), load("schemes"), load("implicit"), load("mach")
+    if mach:
+        print(mach_table(mach))
+        print()
     if implicit:
         print(implicit_table(implicit))
         print()
