@@ -16,6 +16,9 @@ License
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
+constexpr Foam::scalar Foam::NonSphericalRebound::approachTolerance;
+constexpr Foam::scalar Foam::NonSphericalRebound::flightTolerance;
+
 const Foam::Enum<Foam::NonSphericalRebound::normalRestitutionType>
 Foam::NonSphericalRebound::normalRestitutionNames
 ({
@@ -59,12 +62,8 @@ namespace
 
 using namespace Foam;
 
-//- A contact point moving towards the wall slower than this fraction of
-//  its speed counts as not approaching (guards a_n = 0 against looping)
-constexpr scalar approachTolerance = 1e-10;
-
-//- Relative tolerance of the energy projection of a free-flight step
-constexpr scalar flightTolerance = 1e-15;
+constexpr scalar approachTolerance = NonSphericalRebound::approachTolerance;
+constexpr scalar flightTolerance = NonSphericalRebound::flightTolerance;
 
 //- Component-wise product
 inline vector cmul(const vector& a, const vector& b)

@@ -263,6 +263,18 @@ public:
         static const Enum<frictionType> frictionNames;
 
 
+    // Public Constants (of rebound() and of the lanes alike)
+
+        //- A contact point moving towards the wall slower than this
+        //  fraction of its speed counts as not approaching (guards a_n = 0
+        //  against looping)
+        static constexpr scalar approachTolerance = 1e-10;
+
+        //- Relative tolerance of the energy projection of a free-flight
+        //  step
+        static constexpr scalar flightTolerance = 1e-15;
+
+
 private:
 
     // Private Data

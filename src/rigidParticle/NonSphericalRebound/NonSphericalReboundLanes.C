@@ -177,8 +177,8 @@ laneInline Foam::vector lane(const v3& a, const int i)
     return Foam::vector(a.x[i], a.y[i], a.z[i]);
 }
 
-constexpr scalar approachTolerance = 1e-10;
-constexpr scalar flightTolerance = 1e-15;
+constexpr scalar approachTolerance = Foam::NonSphericalRebound::approachTolerance;
+constexpr scalar flightTolerance = Foam::NonSphericalRebound::flightTolerance;
 
 
 //- The shape's support function and point in the lanes (particleShape's
