@@ -1265,34 +1265,12 @@ Foam::reboundResult Foam::NonSphericalRebound::reboundOf
     result.kineticEnergyBefore =
         mass*specificKineticEnergy(V, s0.Lb, invJm);
 
-    // The lowest point's sink sigma(t) = max_x x.d(t), d = -nb: with
-    // Euler's equations dOmega_i/dt = (J_j - J_k)/J_i Omega_j Omega_k,
-    // |dOmega/dt| <= kappa omegaMax^2/sqrt(3), |d2Omega/dt2| <= kappa^2
-    // omegaMax^3, so
-    scalar kappa = 0;
-    for (direction i = 0; i < 3; ++i)
-    {
-        kappa = max
-        (
-            kappa,
-            mag(Jm[(i + 1) % 3] - Jm[(i + 2) % 3])*invJm[i]
-        );
-    }
-    // |d'''| <= |Omega| |d''| + 2 |d'| |dOmega/dt| + |d2Omega/dt2|
-    // <= omegaMax^3 (1 + sqrt(3) kappa + kappa^2), with a margin for the
-    // discrete rotation of a step
-    const scalar sinkJerk =
-        1.25*(1 + Foam::sqrt(3.0)*kappa + sqr(kappa));
+    const scalar sinkJerk = sinkJerkFactor(Jm, invJm);
 
     const scalar invRb = 1/Rb;
     // The separation test's factor k of the sink rate (separationRate)
     scalar sepK = 1, invSepK = 1;
-    if (Type == particleShape::shapeType::ellipsoid)
-    {
-        const scalar ca = shape.c()*invRb;
-        sepK = Foam::sqrt(max(1 - sqr(ca), 0));
-        invSepK = sepK > 0 ? 1/sepK : 0;
-    }
+    separationFactor(shape, sepK, invSepK);
     const inertiaVertex iv(invJm);
     flightBounds fb(s0.Lb, invJm, iv, Rb, maxStepAngle_, sinkJerk);
 

@@ -135,8 +135,8 @@ Description
     regula falsi contact, a touch not located, the caps) handed to
     rebound() from its impact.  Its results are rebound()'s to round-off
     (the same contacts; tests/unit/Test-rigidParticle, section Batch), the
-    rebound Monte Carlo 1.4-1.6 times faster (benchmarks/README.md,
-    section Rebound).  The lanes are a second rendering of the algorithm
+    rebound Monte Carlo's mixture 1.2-1.6 times less CPU at 45 deg and
+    1.5-1.6 at 90 deg (benchmarks/README.md, section Rebound).  The lanes are a second rendering of the algorithm
     of this file: a change to one is a change to both, which the Batch
     test holds together body by body.
 
@@ -332,6 +332,24 @@ private:
             scalar& dtMin,
             scalar& dtCap
         ) const;
+
+        //- The coefficient of the gap bound's third-order term per
+        //  omegaMax^3 Rb/6 (the sink's jerk bound with its margin), from
+        //  the body's inertia per unit mass Jm and its inverse
+        static inline scalar sinkJerkFactor
+        (
+            const vector& Jm,
+            const vector& invJm
+        );
+
+        //- The separation test's factor k of the sink rate and 1/k
+        //  (sqrt(1 - c^2/a^2) for the ellipsoid, 1 for the others)
+        static inline void separationFactor
+        (
+            const particleShape& shape,
+            scalar& k,
+            scalar& invK
+        );
 
         //- reboundBatch() of bodies of type Type in the AVX2 lanes
         //  (NonSphericalReboundLanes.C)

@@ -253,7 +253,8 @@ struct laneShape
 //- The state of the four lanes
 struct laneFlight
 {
-    v3 V;           // centre velocity (world)
+    v3 V;           // centre velocity (world; a step leaves it, so the
+                    // state after a step does not carry it)
     v3 Lb;          // angular momentum per unit mass (body)
     v3 Lw;          // the same in the world frame
     v4 twoE;
@@ -508,7 +509,6 @@ laneInline void advance
     q = axpy(s0.q, h6, sum);
     s.Lw = s0.Lw;
     s.twoE = s0.twoE;
-    s.V = s0.V;
     setOrientation(s, q, invJm, n);
     s.z = s0.z + Vn*dt;
 }
@@ -658,21 +658,8 @@ void Foam::NonSphericalRebound::reboundLanes
         const vector nb(q.invTransform(nw));
         const vector Lb(cmptMultiply(Jm, q.invTransform(omega0)));
         const vector Lw(q.transform(Lb));
-        scalar kappa = 0;
-        for (direction j = 0; j < 3; ++j)
-        {
-            kappa = Foam::max
-            (
-                kappa, Foam::mag(Jm[(j + 1) % 3] - Jm[(j + 2) % 3])*invJm[j]
-            );
-        }
         scalar sepK = 1, invSepK = 1;
-        if (Type == particleShape::shapeType::ellipsoid)
-        {
-            const scalar ca = sh.c()/Rb;
-            sepK = Foam::sqrt(Foam::max(1 - Foam::sqr(ca), 0));
-            invSepK = sepK > 0 ? 1/sepK : 0;
-        }
+        separationFactor(sh, sepK, invSepK);
         const scalar z = sh.supportDistanceOf<Type>(-nb);
 
         shape.h = setLane(shape.h, i, sh.halfAxes());
@@ -683,8 +670,7 @@ void Foam::NonSphericalRebound::reboundLanes
         body.eps[i] = contactTolerance_*Rb;
         body.sepK[i] = sepK;
         body.invSepK[i] = invSepK;
-        body.sinkJerk[i] =
-            1.25*(1 + Foam::sqrt(3.0)*kappa + Foam::sqr(kappa));
+        body.sinkJerk[i] = sinkJerkFactor(Jm, invJm);
         body.aMax[i] = cmptMax(invJm);
         cur.V = setLane(cur.V, i, U0);
         cur.Lb = setLane(cur.Lb, i, Lb);
@@ -1162,6 +1148,7 @@ void Foam::NonSphericalRebound::reboundLanes
     std::fesetenv(&fpEnv);
 }
 
+#undef laneInline
 #pragma GCC pop_options
 
 #endif
